@@ -1,0 +1,13 @@
+//! cesc, the CES compiler: C for Embedded Systems, compiled to Rust.
+//!
+//! Data flows one way: source → tokens ([`syntax::lexer`]) → preprocessed tokens
+//! ([`syntax::preprocess`]) → AST ([`syntax::parser`]) → checked program ([`sema`]) → Rust
+//! ([`codegen`]).
+
+pub mod codegen;
+pub mod diagnostic;
+pub mod driver;
+pub mod runner;
+pub mod sema;
+pub mod source;
+pub mod syntax;

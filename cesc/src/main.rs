@@ -1,0 +1,176 @@
+//! The `cesc` command line: build, check and run CES and C programs.
+
+use cesc::diagnostic::render;
+use cesc::driver::{Options, Session};
+use cesc::runner::{self, RunOptions};
+use cesc::syntax::preprocess::PreprocessOptions;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "cesc",
+    version,
+    about = "The CES compiler: C for Embedded Systems, compiled to Rust"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Compile FILE to Rust source (or show an earlier stage with --emit).
+    Build {
+        #[command(flatten)]
+        input: Input,
+        /// Where to write the output; standard output if omitted.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// What to emit.
+        #[arg(long, value_enum, default_value_t = Emit::Rust)]
+        emit: Emit,
+    },
+    /// Check FILE and report diagnostics, without generating code.
+    Check {
+        #[command(flatten)]
+        input: Input,
+    },
+    /// Compile FILE, build it against ces-runtime and run it, passing ARGS on.
+    Run {
+        #[command(flatten)]
+        input: Input,
+        /// Build without optimisations (quicker to build, slower to run).
+        #[arg(long)]
+        debug: bool,
+        /// Show the Rust build's messages even when it succeeds.
+        #[arg(short, long)]
+        verbose: bool,
+        /// Arguments for the program.
+        #[arg(last = true)]
+        args: Vec<String>,
+    },
+}
+
+#[derive(Args)]
+struct Input {
+    /// A `.ces` or `.c` source file.
+    file: PathBuf,
+    /// Add a directory to the `#include` search path.
+    #[arg(short = 'I', value_name = "DIR")]
+    include: Vec<PathBuf>,
+    /// Define a macro: NAME or NAME=VALUE.
+    #[arg(short = 'D', value_name = "NAME[=VALUE]")]
+    define: Vec<String>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Emit {
+    Tokens,
+    Ast,
+    Rust,
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(code) => code,
+        Err(message) => {
+            eprintln!("cesc: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<ExitCode, String> {
+    match cli.command {
+        Command::Build {
+            input,
+            output,
+            emit,
+        } => {
+            let (mut session, options) = open(&input)?;
+            let text = match emit {
+                Emit::Tokens => Some(
+                    session
+                        .raw_tokens()
+                        .iter()
+                        .map(|t| format!("{:?} {:?}\n", t.kind, &*t.text))
+                        .collect(),
+                ),
+                Emit::Ast => session.parse(&options).map(|unit| format!("{unit:#?}\n")),
+                Emit::Rust => session.compile(&options),
+            };
+            report(&session);
+            let Some(text) = text else {
+                return Ok(ExitCode::from(1));
+            };
+            match output {
+                Some(path) => std::fs::write(&path, text)
+                    .map_err(|e| format!("cannot write {}: {e}", path.display()))?,
+                None => print!("{text}"),
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Check { input } => {
+            let (mut session, options) = open(&input)?;
+            let ok = session.check(&options).is_some();
+            report(&session);
+            Ok(if ok {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            })
+        }
+        Command::Run {
+            input,
+            debug,
+            verbose,
+            args,
+        } => {
+            let (mut session, options) = open(&input)?;
+            let rust = session.compile(&options);
+            report(&session);
+            let Some(rust) = rust else {
+                return Ok(ExitCode::from(1));
+            };
+            let binary = runner::build(&rust, &RunOptions { debug, verbose }).map_err(|e| e.0)?;
+            exec(&binary, &args)
+        }
+    }
+}
+
+fn open(input: &Input) -> Result<(Session, Options), String> {
+    let session = Session::open(&input.file)
+        .map_err(|e| format!("cannot read {}: {e}", input.file.display()))?;
+    let options = Options {
+        preprocess: PreprocessOptions {
+            include_dirs: input.include.clone(),
+            defines: input.define.clone(),
+        },
+    };
+    Ok((session, options))
+}
+
+fn report(session: &Session) {
+    if !session.diagnostics.is_empty() {
+        eprint!("{}", render(&session.sources, &session.diagnostics));
+    }
+}
+
+/// Replaces cesc by the program, so stdin, stdout, stderr and the exit status are the program's own.
+#[cfg(unix)]
+fn exec(binary: &Path, args: &[String]) -> Result<ExitCode, String> {
+    use std::os::unix::process::CommandExt;
+    let error = std::process::Command::new(binary).args(args).exec();
+    Err(format!("cannot run {}: {error}", binary.display()))
+}
+
+#[cfg(not(unix))]
+fn exec(binary: &Path, args: &[String]) -> Result<ExitCode, String> {
+    let status = std::process::Command::new(binary)
+        .args(args)
+        .status()
+        .map_err(|e| format!("cannot run {}: {e}", binary.display()))?;
+    Ok(ExitCode::from(status.code().unwrap_or(1) as u8))
+}

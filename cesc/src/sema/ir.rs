@@ -1,0 +1,234 @@
+//! The checked program: names resolved, every expression typed, every conversion explicit. Codegen
+//! reads only this.
+
+use super::types::{IntTy, StructDef, Type};
+use crate::source::Span;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct LocalId(pub u32);
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct GlobalId(pub u32);
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct FunctionId(pub u32);
+
+#[derive(Debug)]
+pub struct Program {
+    pub structs: Vec<StructDef>,
+    pub globals: Vec<Global>,
+    pub functions: Vec<Function>,
+    pub main: Option<FunctionId>,
+}
+
+/// A variable of static storage duration: a global or a `static` local.
+#[derive(Debug)]
+pub struct Global {
+    pub name: String,
+    pub ty: Type,
+    pub init: Init,
+    /// Its address is taken, so it must live where a raw pointer may alias it.
+    pub exposed: bool,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub enum Init {
+    /// All-zero, as C initialises statics (and as cesc initialises locals, see docs/memory-model.md).
+    Zero,
+    Expr(Expr),
+    /// One entry per element or field, zero-filled to the full length.
+    List(Vec<Init>),
+    /// A char array initialised from a string literal, NUL-padded to the array's length.
+    Str(Vec<u8>),
+}
+
+#[derive(Debug)]
+pub struct Function {
+    pub name: String,
+    pub ret: Type,
+    pub params: Vec<LocalId>,
+    pub locals: Vec<Local>,
+    /// `None` for functions only declared: those from system headers, provided by the runtime.
+    pub body: Option<Block>,
+    /// Declared in a system header: provided by `ces_runtime::libc`.
+    pub is_system: bool,
+    pub variadic: bool,
+    /// Reads or writes globals, directly or through its callees: takes the program state.
+    pub uses_state: bool,
+    pub span: Span,
+}
+
+#[derive(Debug)]
+pub struct Local {
+    pub name: String,
+    pub ty: Type,
+    /// Assigned after its initialisation or borrowed mutably: needs `let mut`.
+    pub mutable: bool,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct Block {
+    pub stmts: Vec<Stmt>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Stmt {
+    pub kind: StmtKind,
+    /// The CES source line, for comments in the generated code and runtime errors.
+    pub line: u32,
+}
+
+#[derive(Clone, Debug)]
+pub enum StmtKind {
+    Let(LocalId, Init),
+    Expr(Expr),
+    Block(Block),
+    If(Expr, Block, Option<Block>),
+    /// `while`, `do`, `for`: `cond` is checked before the body unless `test_after`.
+    Loop(Loop),
+    Switch(Switch),
+    Break,
+    Continue,
+    Return(Option<Expr>),
+}
+
+#[derive(Clone, Debug)]
+pub struct Loop {
+    pub cond: Option<Expr>,
+    pub body: Block,
+    pub step: Option<Expr>,
+    pub test_after: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Switch {
+    pub scrutinee: Expr,
+    /// Declarations at the top of the switch body, visible to every case.
+    pub decls: Vec<Stmt>,
+    pub arms: Vec<SwitchArm>,
+}
+
+/// The statements after one group of case labels, up to the next group. Control falls through to
+/// the next arm unless it breaks.
+#[derive(Clone, Debug)]
+pub struct SwitchArm {
+    pub values: Vec<i128>,
+    pub is_default: bool,
+    pub body: Vec<Stmt>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub ty: Type,
+    pub span: Span,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum UnOp {
+    Neg,
+    BitNot,
+    /// `!`: its operand is a scalar compared with zero.
+    Not,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Rem,
+    Shl,
+    Shr,
+    BitAnd,
+    BitOr,
+    BitXor,
+    Lt,
+    Gt,
+    Le,
+    Ge,
+    Eq,
+    Ne,
+}
+
+impl BinOp {
+    pub fn is_comparison(self) -> bool {
+        use BinOp::*;
+        matches!(self, Lt | Gt | Le | Ge | Eq | Ne)
+    }
+}
+
+#[derive(Clone, Debug)]
+pub enum ExprKind {
+    Int(i128),
+    Float(f64),
+    /// A string literal's bytes (without the NUL); its type is `char *`.
+    Str(Vec<u8>),
+    Local(LocalId),
+    Global(GlobalId),
+    Unary(UnOp, Box<Expr>),
+    /// Operands already converted to one type (for comparisons, to the operand type; the result is int).
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    /// `&&` / `||`: operands are scalars tested against zero; the result is int 0 or 1.
+    Logical(bool, Box<Expr>, Box<Expr>),
+    /// Pointer plus integer (`pointer + n`, `pointer - n` with `n` negated already).
+    PtrOffset(Box<Expr>, Box<Expr>),
+    /// Pointer minus pointer, in elements, as `long`.
+    PtrDiff(Box<Expr>, Box<Expr>),
+    Cast(Box<Expr>),
+    /// Place, value converted to the place's type.
+    Assign(Box<Expr>, Box<Expr>),
+    /// `place op= value`: computed in `op_ty`, converted back to the place's type.
+    CompoundAssign(BinOp, Box<Expr>, Box<Expr>, Type),
+    /// `++`/`--`: prefix yields the new value, postfix the old.
+    IncDec {
+        place: Box<Expr>,
+        increment: bool,
+        prefix: bool,
+    },
+    Conditional(Box<Expr>, Box<Expr>, Box<Expr>),
+    Comma(Box<Expr>, Box<Expr>),
+    /// Arguments converted to the parameter types; variadic extras promoted.
+    Call(FunctionId, Vec<Expr>),
+    /// Array place indexed by an integer.
+    Index(Box<Expr>, Box<Expr>),
+    /// Struct place, field index.
+    Member(Box<Expr>, usize),
+    Deref(Box<Expr>),
+    AddrOf(Box<Expr>),
+    /// An array place used as a value: a pointer to its first element.
+    Decay(Box<Expr>),
+    /// A null pointer constant converted to a pointer type.
+    Null,
+}
+
+impl Expr {
+    pub fn int(value: i128, ty: IntTy, span: Span) -> Expr {
+        Expr {
+            kind: ExprKind::Int(value),
+            ty: Type::Int(ty),
+            span,
+        }
+    }
+
+    /// Evaluating it may change something or call something: it must be evaluated exactly once.
+    pub fn has_side_effects(&self) -> bool {
+        use ExprKind::*;
+        match &self.kind {
+            Int(_) | Float(_) | Str(_) | Local(_) | Global(_) | Null => false,
+            Assign(..) | CompoundAssign(..) | IncDec { .. } | Call(..) => true,
+            Unary(_, e) | Cast(e) | Member(e, _) | Deref(e) | AddrOf(e) | Decay(e) => {
+                e.has_side_effects()
+            }
+            Binary(_, a, b)
+            | Logical(_, a, b)
+            | PtrOffset(a, b)
+            | PtrDiff(a, b)
+            | Comma(a, b)
+            | Index(a, b) => a.has_side_effects() || b.has_side_effects(),
+            Conditional(c, a, b) => {
+                c.has_side_effects() || a.has_side_effects() || b.has_side_effects()
+            }
+        }
+    }
+}

@@ -1,0 +1,8 @@
+//! Semantic analysis: resolves names, computes C's types and conversions, and lowers the AST to the
+//! checked program ([`ir`]) in which every conversion is explicit. Codegen reads only that.
+
+pub mod check;
+pub mod ir;
+pub mod types;
+
+pub use check::check;

@@ -1,0 +1,143 @@
+//! Differential testing against gcc: many C programs are compiled by gcc one by one and by cesc
+//! into one Rust crate (one module each, so rustc runs once), and their behaviour compared.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+/// One C program under test.
+pub struct Case {
+    /// A Rust-identifier-safe name.
+    pub name: String,
+    pub source: PathBuf,
+}
+
+/// What running a program showed.
+#[derive(Debug, PartialEq, Eq)]
+pub struct Outcome {
+    pub stdout: String,
+    pub status: Option<i32>,
+}
+
+/// Compiles and runs `case` with gcc.
+pub fn run_gcc(case: &Case, work: &Path, include_dirs: &[PathBuf]) -> Result<Outcome, String> {
+    let exe = work.join(format!("gcc_{}", case.name));
+    let mut gcc = Command::new("gcc");
+    gcc.args(["-std=gnu99", "-w", "-O0", "-o"])
+        .arg(&exe)
+        .arg(&case.source);
+    for dir in include_dirs {
+        gcc.arg("-I").arg(dir);
+    }
+    let out = gcc
+        .arg("-lm")
+        .output()
+        .map_err(|e| format!("cannot run gcc: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "gcc rejected {}:\n{}",
+            case.source.display(),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    run(Command::new(&exe))
+}
+
+fn run(mut command: Command) -> Result<Outcome, String> {
+    let out = command
+        .stdin(Stdio::null())
+        .output()
+        .map_err(|e| format!("cannot run: {e}"))?;
+    Ok(Outcome {
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        status: out.status.code(),
+    })
+}
+
+/// The result of building every case with cesc.
+pub struct CescBatch {
+    binary: PathBuf,
+    /// Cases cesc rejected, with its diagnostics.
+    pub rejected: Vec<(String, String)>,
+}
+
+impl CescBatch {
+    pub fn run(&self, case: &Case) -> Result<Outcome, String> {
+        let mut command = Command::new(&self.binary);
+        command.env("CES_BATCH_PROGRAM", &case.name);
+        run(command)
+    }
+}
+
+/// Compiles every case with cesc into modules of one crate under `work` and builds it.
+pub fn build_cesc(
+    cases: &[Case],
+    work: &Path,
+    include_dirs: &[PathBuf],
+) -> Result<CescBatch, String> {
+    let crate_dir = work.join("batch");
+    let src = crate_dir.join("src");
+    std::fs::create_dir_all(&src).map_err(|e| e.to_string())?;
+    let mut rejected = Vec::new();
+    let mut modules = Vec::new();
+    for case in cases {
+        let mut session = cesc::driver::Session::open(&case.source).map_err(|e| e.to_string())?;
+        let mut options = cesc::driver::Options::default();
+        options.preprocess.include_dirs = include_dirs.to_vec();
+        match session.compile(&options) {
+            Some(rust) => {
+                std::fs::write(src.join(format!("{}.rs", case.name)), rust)
+                    .map_err(|e| e.to_string())?;
+                modules.push(case.name.clone());
+            }
+            None => rejected.push((
+                case.name.clone(),
+                cesc::diagnostic::render(&session.sources, &session.diagnostics),
+            )),
+        }
+    }
+    let mut main = String::new();
+    for m in &modules {
+        main.push_str(&format!("mod {m};\n"));
+    }
+    // The program is chosen by environment, so that its own argc and argv are as under gcc.
+    main.push_str(
+        "fn main() {\n    match std::env::var(\"CES_BATCH_PROGRAM\").ok().as_deref() {\n",
+    );
+    for m in &modules {
+        main.push_str(&format!("        Some({m:?}) => {m}::main(),\n"));
+    }
+    main.push_str("        other => panic!(\"no program {other:?}\"),\n    }\n}\n");
+    std::fs::write(src.join("main.rs"), main).map_err(|e| e.to_string())?;
+    let runtime = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../ces-runtime")
+        .canonicalize()
+        .map_err(|e| e.to_string())?;
+    let manifest = format!(
+        "[package]\nname = \"batch\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\nces-runtime = {{ path = {:?} }}\n\n[workspace]\n",
+        runtime.display().to_string()
+    );
+    std::fs::write(crate_dir.join("Cargo.toml"), manifest).map_err(|e| e.to_string())?;
+    let out = Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+        .args([
+            "build",
+            "--offline",
+            "--quiet",
+            "--message-format",
+            "short",
+            "--manifest-path",
+        ])
+        .arg(crate_dir.join("Cargo.toml"))
+        .env("RUSTFLAGS", "-D warnings")
+        .output()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "the generated Rust did not compile:\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(CescBatch {
+        binary: crate_dir.join("target/debug/batch"),
+        rejected,
+    })
+}

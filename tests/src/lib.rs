@@ -1,0 +1,5 @@
+//! Shared machinery of the workspace-level test suites: compiling C with gcc and with cesc, and
+//! running both.
+
+pub mod batch;
+pub mod randprog;
