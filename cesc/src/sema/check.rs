@@ -763,17 +763,27 @@ impl<'a> Checker<'a> {
         is_const: bool,
         span: Span,
     ) {
-        let Some((ty, init)) = self.initialised(ty, init, name) else {
+        let Some((ty, mut init)) = self.initialised(ty, init, name) else {
             return;
         };
-        if let Some(err) = init_not_constant(&init) {
-            self.error(
-                "E0217",
-                "initializer of a static variable is not a constant",
-                err,
-                "not a constant expression",
-            );
-            return;
+        if let Some((span, is_address)) = init_not_constant(&init) {
+            if is_address {
+                self.error(
+                    "E0217",
+                    "address constants in static initializers are not supported by cesc",
+                    span,
+                    "assign it in `main` instead",
+                );
+            } else {
+                self.error(
+                    "E0217",
+                    "initializer of a static variable is not a constant",
+                    span,
+                    "not a constant expression",
+                );
+            }
+            // Still declared, so that its uses do not report it as unknown.
+            init = Init::Zero;
         }
         let redeclared = if self.func.is_none() {
             self.check_redeclaration(name, &ty)
@@ -2466,12 +2476,20 @@ pub fn const_value(e: &Expr) -> Option<i128> {
     Some(ty.wrap(v))
 }
 
-/// Where a static initializer stops being a constant, if it does.
-fn init_not_constant(init: &Init) -> Option<Span> {
+/// Where a static initializer stops being a constant, if it does, and whether it is an address.
+fn init_not_constant(init: &Init) -> Option<(Span, bool)> {
     match init {
         Init::Zero | Init::Str(_) => None,
         Init::List(items) => items.iter().find_map(init_not_constant),
-        Init::Expr(e) => (!is_constant(e)).then_some(e.span),
+        Init::Expr(e) => (!is_constant(e)).then(|| (e.span, is_address(e))),
+    }
+}
+
+fn is_address(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::AddrOf(_) | ExprKind::Decay(_) | ExprKind::PtrOffset(..) => true,
+        ExprKind::Cast(inner) => is_address(inner),
+        _ => false,
     }
 }
 

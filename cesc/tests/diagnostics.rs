@@ -1,0 +1,23 @@
+//! Every erroneous program in tests/c/diagnostics must be rejected with errors that point at it;
+//! the rendered diagnostics are snapshots (`cargo insta review` after a deliberate change).
+
+use cesc::diagnostic::render;
+use cesc::driver::{Options, Session};
+
+#[test]
+fn erroneous_programs_are_rejected_with_located_errors() {
+    insta::glob!("../../tests/c/diagnostics", "*.c", |path| {
+        let text = std::fs::read_to_string(path).unwrap();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let mut session = Session::from_text(name.clone(), Some(path), text);
+        let compiled = session.compile(&Options::default());
+        assert!(compiled.is_none(), "{name} compiled without errors");
+        let first = session
+            .diagnostics
+            .iter()
+            .find(|d| d.is_error())
+            .expect("an error");
+        assert!(first.primary.span.end >= first.primary.span.start);
+        insta::assert_snapshot!(render(&session.sources, &session.diagnostics));
+    });
+}
