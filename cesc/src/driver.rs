@@ -10,6 +10,19 @@ use crate::syntax::token::{Dialect, Token};
 use crate::syntax::{lexer, parser};
 use std::path::Path;
 
+/// Runs `f` on a thread with a stack deep enough for the recursive stages (checker, codegen) on
+/// deeply nested expressions; the memory is only reserved, not used, until needed.
+pub fn with_deep_stack<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    std::thread::scope(|scope| {
+        std::thread::Builder::new()
+            .stack_size(512 << 20)
+            .spawn_scoped(scope, f)
+            .expect("a thread can be started")
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+    })
+}
+
 /// Options for one compilation.
 #[derive(Clone, Debug, Default)]
 pub struct Options {

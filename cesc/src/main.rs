@@ -73,7 +73,8 @@ enum Emit {
 }
 
 fn main() -> ExitCode {
-    match run(Cli::parse()) {
+    let cli = Cli::parse();
+    match cesc::driver::with_deep_stack(|| run(cli)) {
         Ok(code) => code,
         Err(message) => {
             eprintln!("cesc: {message}");

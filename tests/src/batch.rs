@@ -83,7 +83,7 @@ pub fn build_cesc(
         let mut session = cesc::driver::Session::open(&case.source).map_err(|e| e.to_string())?;
         let mut options = cesc::driver::Options::default();
         options.preprocess.include_dirs = include_dirs.to_vec();
-        match session.compile(&options) {
+        match cesc::driver::with_deep_stack(|| session.compile(&options)) {
             Some(rust) => {
                 std::fs::write(src.join(format!("{}.rs", case.name)), rust)
                     .map_err(|e| e.to_string())?;

@@ -362,6 +362,12 @@ struct Expr {
     konst: bool,
     /// The value, if this is a plain literal.
     lit: Option<i128>,
+    /// A truth value (comparison, `!`, `&&`, `||`).
+    boolean: bool,
+    /// The outermost operator, for gcc's boolean-context warnings.
+    top: &'static str,
+    /// Contains a literal outside any call, so gcc may fold parts of it.
+    has_lit: bool,
 }
 
 impl Expr {
@@ -375,6 +381,9 @@ impl Expr {
             nonneg,
             konst: false,
             lit: None,
+            boolean: false,
+            top: "",
+            has_lit: false,
         }
     }
 
@@ -406,12 +415,17 @@ impl Expr {
     }
 }
 
+/// Whether converting `e` to `r` provably keeps its value.
+fn preserves(e: &Expr, r: IntTy) -> bool {
+    e.ty.fits_in(r)
+        || (r.signed() && e.mag + 2 <= r.bits())
+        || (!r.signed() && e.nonneg && e.mag < r.bits())
+}
+
 /// Magnitude and sign of `e` after conversion to `r`.
 fn conv(e: &Expr, r: IntTy) -> (u32, bool) {
-    if e.ty.fits_in(r) || (r.signed() && e.mag + 2 <= r.bits()) {
-        (e.mag, e.nonneg)
-    } else if !r.signed() && e.nonneg && e.mag < r.bits() {
-        (e.mag, true)
+    if preserves(e, r) {
+        (e.mag, e.nonneg || !r.signed())
     } else {
         natural(r)
     }
@@ -427,16 +441,43 @@ fn cast(e: Expr, t: IntTy) -> Expr {
         nonneg,
         konst: e.konst,
         lit: e.lit.filter(|&v| t.holds(v)),
+        boolean: e.boolean,
+        top: if risky(&e) { e.top } else { "cast" },
+        has_lit: e.has_lit,
     }
 }
 
 /// `e` prepared for implicit conversion to `t`: constants that would change
 /// value get an explicit cast (keeps gcc's -Woverflow quiet).
 fn convert(e: Expr, t: IntTy) -> Expr {
-    if e.ty == t || !e.konst || e.lit.is_some_and(|v| t.holds(v)) {
+    let foldable = e.konst || e.has_lit;
+    if e.ty == t || !foldable || e.lit.is_some_and(|v| t.holds(v)) || preserves(&e, t) {
         e
     } else {
         cast(e, t)
+    }
+}
+
+/// Whether gcc warns about `e` in a boolean context (-Wint-in-bool-context).
+fn risky(e: &Expr) -> bool {
+    matches!(e.top, "*" | "<<" | "?:")
+}
+
+/// `e` prepared for a boolean context.
+fn truth(e: Expr) -> Expr {
+    if risky(&e) {
+        Expr {
+            text: format!("{} != 0", e.operand()),
+            ty: Int,
+            prec: Prec::Binary,
+            mag: 0,
+            nonneg: true,
+            boolean: true,
+            top: "!=",
+            ..e
+        }
+    } else {
+        e
     }
 }
 
@@ -521,7 +562,7 @@ impl Helper {
                 let tn = t.c_name();
                 let _ = write!(
                     s,
-                    "static {tn} {name}({tn} a)\n{{\n    if (a == {min}) {{\n        return a;\n    }}\n    return -a;\n}}\n",
+                    "static {tn} {name}({tn} a) {{ return a == {min} ? a : -a; }}\n",
                     min = literal_text(t, t.min(), false)
                 );
             }
@@ -558,7 +599,7 @@ impl Helper {
                 };
                 let _ = write!(
                     s,
-                    "static {tn} {name}({tn} a, {bty} b)\n{{\n    if ({check}) {{\n        return a;\n    }}\n    return a {sym} b;\n}}\n",
+                    "static {tn} {name}({tn} a, {bty} b) {{ return ({check}) ? a : a {sym} b; }}\n",
                     sym = op.sym()
                 );
             }
@@ -680,6 +721,8 @@ struct FnState {
     pending: Option<String>,
     /// Functions `0..max_func` may be called.
     max_func: usize,
+    /// Generating an index expression (whose own indexes must be simple).
+    in_index: bool,
 }
 
 impl FnState {
@@ -698,6 +741,7 @@ impl FnState {
             forbid: Vec::new(),
             pending: None,
             max_func,
+            in_index: false,
         }
     }
 }
@@ -757,11 +801,11 @@ impl<'c> Gen<'c> {
     fn value(&mut self, t: IntTy) -> i128 {
         let (lo, hi) = (t.min(), t.max());
         let v = match self.rng.below(10) {
-            0..=3 => self.rng.range(0, 30) as i128 - 10,
-            4 | 5 => self
+            0..=4 => self.rng.range(0, 30) as i128 - 10,
+            5 | 6 => self
                 .rng
                 .pick(&[lo, hi, lo + 1, hi - 1, 0, 1, -1, hi / 2, hi / 2 + 1]),
-            6 => {
+            7 => {
                 let p = 1i128 << self.rng.below(u64::from(t.bits()));
                 let v = p + self.rng.range(0, 2) as i128 - 1;
                 if t.signed() && self.rng.chance(1, 2) {
@@ -961,10 +1005,14 @@ impl<'c> Gen<'c> {
                 let r = self.rng.pick(&counters);
                 self.var(r).name.clone()
             }
-            0..=5 => self.rng.below(u64::from(n)).to_string(),
+            _ if self.f.in_index || self.rng.chance(2, 3) => {
+                self.rng.below(u64::from(n)).to_string()
+            }
             _ => {
                 let saved = self.f.pending.take();
+                self.f.in_index = true;
                 let e = self.expr(1);
+                self.f.in_index = false;
                 self.f.pending = saved;
                 if n.is_power_of_two() {
                     format!("{} & {}", e.operand(), n - 1)
@@ -1036,6 +1084,9 @@ impl<'c> Gen<'c> {
             nonneg: v >= 0,
             konst: true,
             lit: Some(v),
+            boolean: false,
+            top: "",
+            has_lit: true,
         }
     }
 
@@ -1050,7 +1101,7 @@ impl<'c> Gen<'c> {
     }
 
     fn expr(&mut self, depth: u32) -> Expr {
-        if depth == 0 || self.rng.chance(1, 5) {
+        if depth == 0 || self.rng.chance(1, 4) {
             return self.leaf();
         }
         let d = depth - 1;
@@ -1082,12 +1133,20 @@ impl<'c> Gen<'c> {
             }
             54..=63 => {
                 let op = self.rng.pick(&["<", "<=", ">", ">=", "==", "!="]);
-                let (a, b) = (self.expr(d), self.expr(d));
+                let a = self.expr(d);
+                let b = self.expr(d);
+                // Avoid comparisons gcc can decide (-Wtautological-compare,
+                // -Wbool-compare): `x < x`, `(x < y) == 5`, `(x & 4) == 3`.
+                let decidable =
+                    |a: &Expr, b: &Expr| (a.boolean || matches!(a.top, "&" | "|")) && b.konst;
+                if a.text == b.text || decidable(&a, &b) || decidable(&b, &a) {
+                    return self.binary(Op::Xor, a, b);
+                }
                 self.boolean(format!("{} {} {}", a.operand(), op, b.operand()), &[&a, &b])
             }
             64..=68 => {
                 let op = self.rng.pick(&["&&", "||"]);
-                let (a, b) = (self.expr(d), self.expr(d));
+                let (a, b) = (truth(self.expr(d)), truth(self.expr(d)));
                 self.boolean(format!("{} {} {}", a.operand(), op, b.operand()), &[&a, &b])
             }
             69..=76 => {
@@ -1100,7 +1159,7 @@ impl<'c> Gen<'c> {
                 cast(a, t)
             }
             84..=89 => {
-                let (c, a, b) = (self.expr(d), self.expr(d), self.expr(d));
+                let (c, a, b) = (truth(self.expr(d)), self.expr(d), self.expr(d));
                 let r = uac(a.ty, b.ty);
                 let (ma, na) = conv(&a, r);
                 let (mb, nb) = conv(&b, r);
@@ -1112,6 +1171,9 @@ impl<'c> Gen<'c> {
                     nonneg: na && nb,
                     konst: c.konst && a.konst && b.konst,
                     lit: None,
+                    boolean: false,
+                    top: "?:",
+                    has_lit: c.has_lit || a.has_lit || b.has_lit,
                 }
             }
             90..=95 => self.call_expr(d).unwrap_or_else(|| self.leaf()),
@@ -1124,6 +1186,8 @@ impl<'c> Gen<'c> {
                         prec: Prec::Comma,
                         konst: false,
                         lit: None,
+                        top: ",",
+                        has_lit: true,
                         ..e
                     }
                 } else {
@@ -1142,48 +1206,52 @@ impl<'c> Gen<'c> {
             nonneg: true,
             konst: parts.iter().all(|p| p.konst),
             lit: None,
+            boolean: true,
+            top: "bool",
+            has_lit: parts.iter().any(|p| p.has_lit),
         }
     }
 
     fn unary(&mut self, a: Expr) -> Expr {
         let r = a.ty.promote();
-        let (ma, na) = conv(&a, r);
-        let (text, mag, nonneg, konst) = match self.rng.below(3) {
-            0 if !r.signed() => (format!("-{}", a.operand()), natural(r).0, true, a.konst),
-            0 if ma + 2 <= r.bits() => (format!("-{}", a.operand()), ma, false, a.konst),
+        let (ma, _) = conv(&a, r);
+        // `~` on a truth value draws -Wbool-operation: use `-` instead.
+        let which = match self.rng.below(3) {
+            1 if a.boolean => 0,
+            w => w,
+        };
+        let (text, top, mag, nonneg) = match which {
+            0 if !r.signed() => (format!("-{}", a.operand()), "-", r.bits(), true),
+            0 if ma + 2 <= r.bits() => (format!("-{}", a.operand()), "-", ma, false),
             0 => {
                 let h = Helper::Neg(r);
                 self.helpers.insert(h);
                 let text = format!("{}({})", h.name(), convert(a, r).arg());
-                let (mag, nonneg) = natural(r);
-                return Expr {
-                    text,
-                    ty: r,
-                    prec: Prec::Atom,
-                    mag,
-                    nonneg,
-                    konst: false,
-                    lit: None,
-                };
+                return Expr::atom(text, r);
             }
             1 if r.signed() => (
                 format!("~{}", a.operand()),
+                "~",
                 (ma + 1).min(r.bits() - 1),
                 false,
-                a.konst,
             ),
-            1 => (format!("~{}", a.operand()), r.bits(), true, a.konst),
-            _ => return self.boolean(format!("!{}", a.operand()), &[&a]),
+            1 => (format!("~{}", a.operand()), "~", r.bits(), true),
+            _ => {
+                let a = truth(a);
+                return self.boolean(format!("!{}", a.operand()), &[&a]);
+            }
         };
-        let _ = na;
         Expr {
             text,
             ty: r,
             prec: Prec::Unary,
             mag,
             nonneg,
-            konst,
+            konst: a.konst,
             lit: None,
+            boolean: false,
+            top: if risky(&a) { a.top } else { top },
+            has_lit: a.has_lit,
         }
     }
 
@@ -1278,6 +1346,9 @@ impl<'c> Gen<'c> {
                 nonneg: l.nonneg,
                 konst: a.konst && b.konst,
                 lit: None,
+                boolean: false,
+                top: op.sym(),
+                has_lit: a.has_lit || b.has_lit,
             },
             Some(h) => Expr {
                 text: format!(
@@ -1286,12 +1357,9 @@ impl<'c> Gen<'c> {
                     convert(a, l.params.0).arg(),
                     convert(b, l.params.1).arg()
                 ),
-                ty: l.ty,
-                prec: Prec::Atom,
                 mag: l.mag,
                 nonneg: l.nonneg,
-                konst: false,
-                lit: None,
+                ..Expr::atom(String::new(), l.ty)
             },
         }
     }
@@ -1344,6 +1412,7 @@ impl<'c> Gen<'c> {
         };
         Expr {
             prec,
+            has_lit: true,
             ..Expr::atom(text, t)
         }
     }
@@ -1368,7 +1437,7 @@ impl<'c> Gen<'c> {
         let cands: Vec<usize> = (0..self.f.max_func)
             .filter(|&i| {
                 let f = &self.funcs[i];
-                f.shape != Shape::Proc && self.affordable(f.cost)
+                f.shape != Shape::Proc && self.affordable(f.cost) && self.args_available(i)
             })
             .collect();
         if cands.is_empty() {
@@ -1392,8 +1461,19 @@ impl<'c> Gen<'c> {
         }
     }
 
+    /// Whether struct arguments for function `fi` can be read here.
+    fn args_available(&self, fi: usize) -> bool {
+        self.funcs[fi].params.iter().all(|p| match p {
+            Ty::Struct(s) => !self.readable(Target::Struct(*s)).is_empty(),
+            _ => true,
+        })
+    }
+
     /// `func(args)`, charging its cost; `None` if arguments are unavailable.
     fn call_text(&mut self, fi: usize, depth: u32) -> Option<String> {
+        if !self.args_available(fi) {
+            return None;
+        }
         let params = self.funcs[fi].params.clone();
         let (args, cost) = if let Shape::Rec { .. } = self.funcs[fi].shape {
             let f = &self.funcs[fi];
@@ -1436,7 +1516,7 @@ impl<'c> Gen<'c> {
 
     fn stmt(&mut self, depth: u32) {
         self.charge(1);
-        let nest = depth < self.cfg.max_stmt_depth;
+        let nest = depth < self.cfg.max_stmt_depth && !self.rng.chance(u64::from(depth), 3);
         let loop_ok = nest && self.f.mult * 2 <= 256 && self.affordable(8);
         match self.rng.below(100) {
             0..=35 => self.assign_stmt(),
@@ -1500,7 +1580,7 @@ impl<'c> Gen<'c> {
     }
 
     fn if_stmt(&mut self, depth: u32) {
-        let c = self.full_expr(self.cfg.max_expr_depth);
+        let c = truth(self.full_expr(self.cfg.max_expr_depth));
         self.line(format!("if ({}) {{", c.cond()));
         self.scoped_body(depth + 1);
         if self.rng.chance(1, 2) {
@@ -1618,7 +1698,7 @@ impl<'c> Gen<'c> {
     }
 
     fn jump_stmt(&mut self) {
-        let c = self.full_expr(2);
+        let c = truth(self.full_expr(2));
         let word = if self.f.loops > 0 && self.rng.chance(1, 2) {
             "continue"
         } else {
@@ -1732,10 +1812,12 @@ impl<'c> Gen<'c> {
         self.f.scopes.push(Vec::new());
         let saved = self.f.decl_ok;
         self.f.decl_ok = true;
-        for _ in 0..self.rng.below(3) {
+        let decls = self.rng.pick(&[0, 0, 0, 1, 1, 2]);
+        for _ in 0..decls {
             self.declare_local(true);
         }
-        for _ in 0..self.rng.range(1, 3) {
+        let stmts = if depth >= 2 { 1 } else { self.rng.range(1, 3) };
+        for _ in 0..stmts {
             self.stmt(depth);
         }
         self.fold_unused();
@@ -1758,7 +1840,10 @@ impl<'c> Gen<'c> {
                 .filter(|&r| !matches!(r, VarRef::Local(s, _) if s == depth))
                 .filter(|&r| self.var(r).mutable)
                 .collect();
+            self.f.scopes[depth][i].used = true;
             if outer.is_empty() {
+                let name = self.f.scopes[depth][i].name.clone();
+                self.line(format!("(void){name};"));
                 continue;
             }
             let t = self.rng.pick(&outer);
@@ -1896,7 +1981,17 @@ impl<'c> Gen<'c> {
             }
             (Ty::Int(t), _) => {
                 let t = *t;
+                // The side effect must not hit a variable folded in below.
+                let last = self.f.scopes.len() - 1;
+                let unused: Vec<String> = self.f.scopes[last]
+                    .iter()
+                    .filter(|v| !v.used)
+                    .map(|v| v.name.clone())
+                    .collect();
+                let n = unused.len();
+                self.f.forbid.extend(unused);
                 let e = self.full_expr(depth);
+                self.f.forbid.truncate(self.f.forbid.len() - n);
                 let e = self.fold_into(e);
                 format!("return {};", convert(e, t).arg())
             }
@@ -2066,10 +2161,16 @@ impl<'c> Gen<'c> {
             }
             out.push_str("};\n\n");
         }
+        out.push_str("/* Operations that would be undefined return their left operand. */\n");
+        // Only helpers that survived into the program text (gcc warns about
+        // unused static functions).
         for h in &self.helpers {
-            out.push_str(&h.definition());
-            out.push('\n');
+            let call = format!("{}(", h.name());
+            if self.func_text.iter().any(|t| t.contains(&call)) {
+                out.push_str(&h.definition());
+            }
         }
+        out.push('\n');
         out.push_str(
             "static unsigned long long mix(unsigned long long h, unsigned long long v)\n{\n    h = (h ^ v) * 1099511628211ULL;\n    return h ^ (h >> 29);\n}\n\n",
         );
