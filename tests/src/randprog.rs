@@ -34,18 +34,21 @@
 //!   shift of negative values (gcc shifts arithmetically).
 //! * Array indexes are constants, loop counters whose range is known to fit,
 //!   or `(unsigned int)e % N` / `e & (N - 1)`.
-//! * A full expression contains at most one side effect (assignment,
-//!   compound assignment, `++`/`--`), and the variable it modifies is not read
-//!   anywhere else in that full expression. Functions called inside
+//! * Besides the store of an assignment statement, a full expression contains
+//!   at most one side effect (assignment, compound assignment, `++`/`--`),
+//!   on a different variable that is read nowhere else in that full
+//!   expression (left-hand side included). Functions called inside
 //!   expressions never touch globals; functions that do are only called as
 //!   statements (`f(...);` or `x = f(...);`) with side-effect-free arguments.
 //!   So evaluation order cannot change the result.
 //! * `++`/`--` are only applied to unsigned or narrower-than-int objects.
 //!   All variables are initialized at their declaration, and a declaration's
 //!   initializer never mentions the name being declared.
-//! * Constant expressions converted implicitly to a type that cannot hold
-//!   their value are cast explicitly, and every variable, helper and function
-//!   is used, so gcc `-Wall` stays quiet.
+//! * Expressions gcc could fold to a constant are cast explicitly before an
+//!   implicit narrowing conversion, comparisons gcc could decide at compile
+//!   time are avoided, and every variable (locals that are never read are
+//!   folded into an outer variable with `^=`, or `(void)`-cast), helper and
+//!   function is used, so gcc `-Wall` stays quiet.
 //!
 //! Running time is bounded by construction: loops run a fresh, unmodifiable
 //! counter up to (or down from) a small constant, recursion depth is a
@@ -442,7 +445,7 @@ fn cast(e: Expr, t: IntTy) -> Expr {
         konst: e.konst,
         lit: e.lit.filter(|&v| t.holds(v)),
         boolean: e.boolean,
-        top: if risky(&e) { e.top } else { "cast" },
+        top: e.top,
         has_lit: e.has_lit,
     }
 }
@@ -451,7 +454,7 @@ fn cast(e: Expr, t: IntTy) -> Expr {
 /// value get an explicit cast (keeps gcc's -Woverflow quiet).
 fn convert(e: Expr, t: IntTy) -> Expr {
     let foldable = e.konst || e.has_lit;
-    if e.ty == t || !foldable || e.lit.is_some_and(|v| t.holds(v)) || preserves(&e, t) {
+    if e.ty == t || !foldable || e.lit.is_some_and(|v| t.holds(v)) {
         e
     } else {
         cast(e, t)
@@ -463,17 +466,22 @@ fn risky(e: &Expr) -> bool {
     matches!(e.top, "*" | "<<" | "?:")
 }
 
-/// `e` prepared for a boolean context.
+/// `e` prepared for a boolean context: gcc folds constant parts (even
+/// `C & (x ? y : 20)` becomes a `?:` of constants) and then warns, so such
+/// values are compared explicitly (`> 0` for `x | C`, where `!= 0` would
+/// draw -Wtautological-compare).
 fn truth(e: Expr) -> Expr {
-    if risky(&e) {
+    if !e.boolean && (risky(&e) || e.has_lit) {
+        let cmp = if e.top == "|" { ">" } else { "!=" };
         Expr {
-            text: format!("{} != 0", e.operand()),
+            text: format!("{} {cmp} 0", e.operand()),
             ty: Int,
             prec: Prec::Binary,
             mag: 0,
             nonneg: true,
             boolean: true,
             top: "!=",
+            lit: None,
             ..e
         }
     } else {
@@ -560,9 +568,9 @@ impl Helper {
         match self {
             Helper::Neg(t) => {
                 let tn = t.c_name();
-                let _ = write!(
+                let _ = writeln!(
                     s,
-                    "static {tn} {name}({tn} a) {{ return a == {min} ? a : -a; }}\n",
+                    "static {tn} {name}({tn} a) {{ return a == {min} ? a : -a; }}",
                     min = literal_text(t, t.min(), false)
                 );
             }
@@ -597,9 +605,9 @@ impl Helper {
                     (Op::Shl | Op::Shr, _) => ("unsigned int", format!("b >= {bits}u")),
                     (Op::And | Op::Or | Op::Xor, _) => unreachable!("bitwise ops need no helper"),
                 };
-                let _ = write!(
+                let _ = writeln!(
                     s,
-                    "static {tn} {name}({tn} a, {bty} b) {{ return ({check}) ? a : a {sym} b; }}\n",
+                    "static {tn} {name}({tn} a, {bty} b) {{ return ({check}) ? a : a {sym} b; }}",
                     sym = op.sym()
                 );
             }
@@ -762,7 +770,7 @@ struct Gen<'c> {
 impl<'c> Gen<'c> {
     fn new(seed: u64, cfg: &'c Config) -> Self {
         Gen {
-            rng: Rng(seed ^ 0x5EED_0F_C0DE),
+            rng: Rng(seed ^ 0x5EED_0FC0_DE00_0000),
             cfg,
             structs: Vec::new(),
             globals: Vec::new(),
@@ -1128,7 +1136,15 @@ impl<'c> Gen<'c> {
             }
             44..=53 => {
                 let op = self.rng.pick(&[Op::And, Op::Or, Op::Xor]);
-                let (a, b) = (self.expr(d), self.expr(d));
+                let (mut a, mut b) = (self.expr(d), self.expr(d));
+                // gcc rewrites `17 ^ !x` as `x ? 16 : 17` and may then warn
+                // in a boolean context; a constant holds no reads, so it can
+                // simply be replaced.
+                if a.boolean && b.konst {
+                    b = self.read_int(false).unwrap_or(b);
+                } else if b.boolean && a.konst {
+                    a = self.read_int(false).unwrap_or(a);
+                }
                 self.binary(op, a, b)
             }
             54..=63 => {
@@ -1348,7 +1364,8 @@ impl<'c> Gen<'c> {
                 lit: None,
                 boolean: false,
                 top: op.sym(),
-                has_lit: a.has_lit || b.has_lit,
+                // gcc folds `x ^ x`, `x - x`, ... like constants.
+                has_lit: a.has_lit || b.has_lit || a.text == b.text,
             },
             Some(h) => Expr {
                 text: format!(
@@ -1369,7 +1386,18 @@ impl<'c> Gen<'c> {
         let op = self.rng.pick(&ALL_OPS);
         let a = Expr::atom(place.to_string(), t);
         let l = self.lower(op, &a, &e);
+        // gcc folds e.g. `c &= 0x4000000` or `x += ~x` for a narrow `c`/`x`
+        // and then warns about the implicit conversion back: spell those out.
+        let foldable = e.konst || e.has_lit || e.text.contains(place);
         match l.helper {
+            None if foldable && !l.ty.fits_in(t) => format!(
+                "{} = ({})({} {} {})",
+                place,
+                t.c_name(),
+                a.operand(),
+                op.sym(),
+                l.rhs
+            ),
             None => format!("{} {}= {}", place, op.sym(), l.rhs),
             Some(h) => format!(
                 "{} = {}({}, {})",
@@ -1519,6 +1547,7 @@ impl<'c> Gen<'c> {
         let nest = depth < self.cfg.max_stmt_depth && !self.rng.chance(u64::from(depth), 3);
         let loop_ok = nest && self.f.mult * 2 <= 256 && self.affordable(8);
         match self.rng.below(100) {
+            0..=3 if self.f.loops > 0 => self.jump_stmt(),
             0..=35 => self.assign_stmt(),
             36..=45 if nest => self.if_stmt(depth),
             46..=55 if loop_ok => self.for_stmt(depth),
@@ -1849,7 +1878,6 @@ impl<'c> Gen<'c> {
             let t = self.rng.pick(&outer);
             let (src, _) = self.walk(VarRef::Local(depth, i), Target::Int, true);
             let (dst, _) = self.walk(t, Target::Int, true);
-            self.f.scopes[depth][i].used = true;
             self.line(format!("{dst} ^= {src};"));
         }
     }
@@ -1880,7 +1908,7 @@ impl<'c> Gen<'c> {
     }
 
     fn gen_globals(&mut self) {
-        let mut tys: Vec<Ty> = (0..self.rng.range(5, 9))
+        let mut tys: Vec<Ty> = (0..self.rng.range(4, 8))
             .map(|_| Ty::Int(self.int_ty()))
             .collect();
         for _ in 0..self.rng.range(1, 3) {
@@ -2060,7 +2088,7 @@ impl<'c> Gen<'c> {
             self.declare_local(false);
         }
         for phase in 1..=self.cfg.phases {
-            for _ in 0..self.rng.range(2, 4) {
+            for _ in 0..self.rng.range(2, 3) {
                 self.stmt(0);
             }
             let mut items = Vec::new();

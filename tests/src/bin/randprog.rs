@@ -220,7 +220,6 @@ fn check(from: u64, to: u64, jobs: usize, keep: bool) -> ExitCode {
         let outputs: BTreeSet<&str> = ok.iter().map(|o| o.output.as_str()).collect();
         let exits: BTreeSet<&str> = ok.iter().filter_map(|o| o.output.lines().last()).collect();
         let lines: Vec<usize> = ok.iter().map(|o| o.lines).collect();
-        let slowest = ok.iter().map(|o| o.elapsed).max().unwrap_or_default();
         println!(
             "distinct programs: {}, distinct outputs: {}, distinct exit statuses: {}",
             texts.len(),
@@ -228,12 +227,18 @@ fn check(from: u64, to: u64, jobs: usize, keep: bool) -> ExitCode {
             exits.len()
         );
         println!(
-            "program lines: min {}, mean {}, max {}; slowest run {:.1?}",
+            "program lines: min {}, mean {}, max {}",
             lines.iter().min().unwrap(),
             lines.iter().sum::<usize>() / lines.len(),
             lines.iter().max().unwrap(),
-            slowest
         );
+        let slowest = results
+            .iter()
+            .filter_map(|(seed, r)| r.as_ref().ok().map(|o| (o.elapsed, *seed)))
+            .max();
+        if let Some((t, seed)) = slowest {
+            println!("slowest run: {t:.1?} (seed {seed}, including sanitizer start-up)");
+        }
     }
     if failures.is_empty() {
         if !keep {
