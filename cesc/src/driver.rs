@@ -105,7 +105,7 @@ impl Session {
         let file_name = Path::new(&name)
             .file_name()
             .map_or(name.clone(), |n| n.to_string_lossy().into_owned());
-        Some(codegen::generate(&program, &self.sources, &file_name))
+        Some(codegen::generate(&program, &file_name))
     }
 
     pub fn parse(&mut self, options: &Options) -> Option<TranslationUnit> {
@@ -113,7 +113,7 @@ impl Session {
         match parser::parse(&tokens) {
             Ok(unit) => Some(unit),
             Err(d) => {
-                self.diagnostics.push(d);
+                self.diagnostics.push(*d);
                 None
             }
         }

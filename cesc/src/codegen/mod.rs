@@ -8,12 +8,11 @@ mod names;
 
 use crate::sema::ir::*;
 use crate::sema::types::{IntTy, StructDef, Type};
-use crate::source::SourceMap;
 use names::rust_name;
 use std::fmt::Write;
 
 /// Generates the Rust source of a whole program: a module whose `pub fn main` runs it.
-pub fn generate(program: &Program, sources: &SourceMap, source_name: &str) -> String {
+pub fn generate(program: &Program, source_name: &str) -> String {
     let mut g = Gen {
         program,
         out: String::new(),
@@ -21,7 +20,6 @@ pub fn generate(program: &Program, sources: &SourceMap, source_name: &str) -> St
         next_label: 0,
         temps: 0,
     };
-    let _ = sources;
     g.program_text(source_name);
     format_rust(&g.out)
 }
@@ -657,7 +655,6 @@ impl<'p> Gen<'p> {
                 let (a, b) = (self.effect(a, scope), self.effect(b, scope));
                 format!("if {c} {{ {a}; }} else {{ {b}; }}")
             }
-            _ if e.has_side_effects() => format!("let _ = {}", self.value(e, s).text),
             _ => format!("let _ = {}", self.value(e, s).text),
         }
     }

@@ -878,8 +878,7 @@ impl<'a> Checker<'a> {
             return;
         }
         let params = declared.params.clone().unwrap_or_default();
-        if let Some((p, _)) = params.iter().find(|(n, _)| n.is_none()).map(|p| (p, ())) {
-            let _ = p;
+        if params.iter().any(|(n, _)| n.is_none()) {
             self.error(
                 "E0220",
                 "parameter name omitted in a function definition",
@@ -1568,14 +1567,12 @@ impl<'a> Checker<'a> {
                 let b = self.rvalue(b)?;
                 let ty = if a.ty.is_arithmetic() && b.ty.is_arithmetic() {
                     Type::common_arithmetic(&a.ty, &b.ty)
-                } else if a.ty == b.ty {
-                    a.ty.clone()
-                } else if a.ty.is_pointer() && is_null_constant(&b) {
+                } else if a.ty == b.ty
+                    || a.ty.is_pointer() && (b.ty.is_pointer() || is_null_constant(&b))
+                {
                     a.ty.clone()
                 } else if b.ty.is_pointer() && is_null_constant(&a) {
                     b.ty.clone()
-                } else if a.ty.is_pointer() && b.ty.is_pointer() {
-                    a.ty.clone()
                 } else {
                     let (sa, sb) = (self.show(&a.ty), self.show(&b.ty));
                     self.error(
@@ -2048,11 +2045,7 @@ impl<'a> Checker<'a> {
                     ctx.locals[id.0 as usize].mutable = true;
                 }
             }
-            ExprKind::Global(id) => {
-                if exposed {
-                    self.globals[id.0 as usize].exposed = true;
-                }
-            }
+            ExprKind::Global(id) if exposed => self.globals[id.0 as usize].exposed = true,
             ExprKind::Index(base, _) | ExprKind::Member(base, _) => {
                 self.mark_mutated(base, exposed)
             }
@@ -2203,11 +2196,7 @@ impl<'a> Checker<'a> {
                     let ty = b.ty.clone();
                     (null(ty, a.span), b)
                 }
-                _ => {
-                    let (ty, (a, b)) = self.arithmetic_operands(op, a, b, span)?;
-                    let _ = ty;
-                    (a, b)
-                }
+                _ => self.arithmetic_operands(op, a, b, span)?.1,
             };
             return mk(ExprKind::Binary(op, Box::new(a), Box::new(b)), INT);
         }

@@ -51,7 +51,7 @@ pub fn span(l: Pos, r: Pos) -> Span {
 
 /// Parses a whole translation unit. Stops at the first syntax error, as the tokens after it are
 /// rarely worth another guess.
-pub fn parse(tokens: &[Token]) -> Result<TranslationUnit, Diagnostic> {
+pub fn parse(tokens: &[Token]) -> Result<TranslationUnit, Box<Diagnostic>> {
     let typedefs = Typedefs::default();
     let stream = tokens.iter().map(|t| {
         let kind = match t.kind {
@@ -79,7 +79,7 @@ pub fn parse(tokens: &[Token]) -> Result<TranslationUnit, Diagnostic> {
     });
     grammar::TranslationUnitParser::new()
         .parse(&typedefs, stream)
-        .map_err(|e| syntax_error(tokens, e))
+        .map_err(|e| Box::new(syntax_error(tokens, e)))
 }
 
 fn syntax_error(tokens: &[Token], error: ParseError<Pos, Tok, ()>) -> Diagnostic {
