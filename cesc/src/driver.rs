@@ -89,7 +89,7 @@ impl Session {
     /// Runs the front end and the checker.
     pub fn check(&mut self, options: &Options) -> Option<Program> {
         let unit = self.parse(options)?;
-        match sema::check(&unit, &self.sources) {
+        match sema::check(&unit, &self.sources, self.dialect == Dialect::Ces) {
             Ok(program) => Some(program),
             Err(diagnostics) => {
                 self.diagnostics.extend(diagnostics);

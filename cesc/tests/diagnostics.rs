@@ -6,7 +6,7 @@ use cesc::driver::{Options, Session};
 
 #[test]
 fn erroneous_programs_are_rejected_with_located_errors() {
-    insta::glob!("../../tests/c/diagnostics", "*.c", |path| {
+    insta::glob!("../../tests/c/diagnostics", "*.{c,ces}", |path| {
         let text = std::fs::read_to_string(path).unwrap();
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let mut session = Session::from_text(name.clone(), Some(path), text);

@@ -42,15 +42,20 @@ pub fn run_gcc(case: &Case, work: &Path, include_dirs: &[PathBuf]) -> Result<Out
     run(Command::new(&exe))
 }
 
-fn run(mut command: Command) -> Result<Outcome, String> {
+fn run(command: Command) -> Result<Outcome, String> {
+    run_with_stderr(command).map(|(outcome, _)| outcome)
+}
+
+fn run_with_stderr(mut command: Command) -> Result<(Outcome, String), String> {
     let out = command
         .stdin(Stdio::null())
         .output()
         .map_err(|e| format!("cannot run: {e}"))?;
-    Ok(Outcome {
+    let outcome = Outcome {
         stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
         status: out.status.code(),
-    })
+    };
+    Ok((outcome, String::from_utf8_lossy(&out.stderr).into_owned()))
 }
 
 /// The result of building every case with cesc.
@@ -62,9 +67,14 @@ pub struct CescBatch {
 
 impl CescBatch {
     pub fn run(&self, case: &Case) -> Result<Outcome, String> {
+        self.run_with_stderr(case).map(|(outcome, _)| outcome)
+    }
+
+    /// Runs `case` and also returns what it wrote to stderr (runtime faults).
+    pub fn run_with_stderr(&self, case: &Case) -> Result<(Outcome, String), String> {
         let mut command = Command::new(&self.binary);
         command.env("CES_BATCH_PROGRAM", &case.name);
-        run(command)
+        run_with_stderr(command)
     }
 }
 

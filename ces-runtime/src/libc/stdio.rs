@@ -161,6 +161,12 @@ pub fn puts(s: *const i8) -> i32 {
     write_counted(stdout(), &line)
 }
 
+/// CES's `probprint(x)`: a distribution in the list syntax of its constants, on a line of its
+/// own, through the same buffered stdout as `printf`.
+pub fn probprint(value: &dyn std::fmt::Display) -> i32 {
+    write_counted(stdout(), format!("{value}\n").as_bytes())
+}
+
 /// Like glibc, returns 1 on success.
 pub fn fputs(s: *const i8, stream: *mut FILE) -> i32 {
     match write_counted(stream, c_bytes(s)) {

@@ -5,9 +5,10 @@
 //! compiles to Rust without `unsafe`; see docs/memory-model.md.
 
 mod names;
+mod prob;
 
 use crate::sema::ir::*;
-use crate::sema::types::{IntTy, StructDef, Type};
+use crate::sema::types::{IntTy, StructDef, StructId, Type};
 use names::rust_name;
 use std::fmt::Write;
 
@@ -19,6 +20,8 @@ pub fn generate(program: &Program, source_name: &str) -> String {
         targets: Vec::new(),
         next_label: 0,
         temps: 0,
+        line: 0,
+        prob_frames: Vec::new(),
     };
     g.program_text(source_name);
     format_rust(&g.out)
@@ -108,6 +111,9 @@ struct Gen<'p> {
     targets: Vec<Target>,
     next_label: u32,
     temps: u32,
+    /// The CES line of the statement being generated, for runtime faults.
+    line: u32,
+    prob_frames: Vec<prob::ProbFrame>,
 }
 
 /// What the function being generated needs to know about its own variables.
@@ -127,14 +133,27 @@ impl<'p> Gen<'p> {
         self.out.push_str(
             "#![allow(non_snake_case, non_camel_case_types, non_upper_case_globals, dead_code, unused_variables, unused_assignments, unreachable_code, unused_comparisons)]\n\n",
         );
-        self.out.push_str("use ces_runtime::libc;\n\n");
+        self.out.push_str("use ces_runtime::libc;\n");
+        if uses_prob(p) {
+            let _ = writeln!(
+                self.out,
+                "use ces_runtime::prob::{{self, OrFault}};\n\n/// Runtime faults name this file.\nconst SOURCE: &str = {source_name:?};"
+            );
+        }
+        self.out.push('\n');
         for (i, s) in p.structs.iter().enumerate() {
             if s.is_system || !s.complete {
                 continue;
             }
+            if s.compound_dual.is_some() {
+                self.compound_impl(i);
+                continue;
+            }
+            let copy = Type::Struct(StructId(i as u32)).is_copy(&p.structs);
             let _ = writeln!(
                 self.out,
-                "#[derive(Clone, Copy)]\n#[repr(C)]\npub struct {} {{",
+                "#[derive(Clone{})]\n#[repr(C)]\npub struct {} {{",
+                if copy { ", Copy" } else { "" },
                 struct_name(p, i)
             );
             for f in &s.fields {
@@ -237,6 +256,7 @@ impl<'p> Gen<'p> {
                     struct_name(self.program, id.0 as usize)
                 }
             }
+            Type::Prob(_) | Type::Compound(_) => self.prob_type(ty),
         }
     }
 
@@ -245,7 +265,15 @@ impl<'p> Gen<'p> {
             Type::Int(_) => "0".into(),
             Type::Float | Type::Double => "0.0".into(),
             Type::Pointer(_) => "std::ptr::null_mut()".into(),
+            Type::Array(t, n) if !t.is_copy(self.structs()) => {
+                format!(
+                    "std::array::from_fn::<_, {}, _>(|_| {})",
+                    n.unwrap_or(0),
+                    self.zero(t)
+                )
+            }
             Type::Array(t, n) => format!("[{}; {}]", self.zero(t), n.unwrap_or(0)),
+            Type::Prob(_) | Type::Compound(_) => self.prob_zero(ty),
             Type::Struct(id) => {
                 let fields: Vec<String> = self.structs()[id.0 as usize]
                     .fields
@@ -388,7 +416,9 @@ impl<'p> Gen<'p> {
     }
 
     fn stmt(&mut self, s: &Stmt, scope: &FnScope, out: &mut String) {
+        self.line = s.line;
         match &s.kind {
+            StmtKind::ProbLoop(l) => self.probloop(l, scope, out),
             StmtKind::Let(id, init) => {
                 let local = &scope.function.locals[id.0 as usize];
                 let m = if local.mutable { "mut " } else { "" };
@@ -649,6 +679,14 @@ impl<'p> Gen<'p> {
                     .join(";\n")
             }
             ExprKind::Cast(inner) if e.ty == Type::Void => self.effect(inner, scope),
+            ExprKind::SetMarginal(..) | ExprKind::ProbPrint(_) => self.value(e, s).text,
+            ExprKind::SetResolution(v) => {
+                let v = self.value(v, s).at(Prec::Cast);
+                format!(
+                    "prob::set_resolution({v} as i64).or_fault(SOURCE, {})",
+                    self.line
+                )
+            }
             ExprKind::Call(..) => self.value(e, s).text,
             ExprKind::Conditional(c, a, b) if e.has_side_effects() => {
                 let c = self.cond(c, s).text;
@@ -794,9 +832,31 @@ impl<'p> Gen<'p> {
             | ExprKind::Member(..)
             | ExprKind::Deref(_) => {
                 let mut prelude = String::new();
-                let place = self.place(e, scope, &mut prelude);
+                let mut place = self.place(e, scope, &mut prelude);
+                if !e.ty.is_copy(self.structs()) {
+                    place = code(
+                        format!("{}.clone()", place.at(Prec::Postfix)),
+                        Prec::Postfix,
+                    );
+                }
                 with_prelude(prelude, place)
             }
+            ExprKind::ProbConst(_)
+            | ExprKind::ProbUnary(..)
+            | ExprKind::ProbBinary(..)
+            | ExprKind::ProbLogical(..)
+            | ExprKind::ProbMath(..)
+            | ExprKind::ProbConvert(_)
+            | ExprKind::ProbStat(..)
+            | ExprKind::Bayes(..)
+            | ExprKind::Inverse(_)
+            | ExprKind::Trunc(..)
+            | ExprKind::Mixture(..)
+            | ExprKind::Marginal(..)
+            | ExprKind::SetMarginal(..)
+            | ExprKind::Resolution
+            | ExprKind::SetResolution(_)
+            | ExprKind::ProbPrint(_) => self.prob_value(e, scope),
             ExprKind::Unary(op, a) => match op {
                 UnOp::Neg if e.ty.is_floating() => code(
                     format!("-{}", self.value(a, scope).at(Prec::Unary)),
@@ -1229,6 +1289,7 @@ fn has_continue(stmts: &[Stmt]) -> bool {
         }
         StmtKind::Switch(sw) => sw.arms.iter().any(|a| has_continue(&a.body)),
         StmtKind::Loop(_)
+        | StmtKind::ProbLoop(_)
         | StmtKind::Let(..)
         | StmtKind::Expr(_)
         | StmtKind::Break
@@ -1243,18 +1304,7 @@ fn needs_unsafe(e: &Expr, p: &Program) -> bool {
         Deref(_) | PtrDiff(..) => true,
         Global(id) => p.globals[id.0 as usize].exposed,
         AddrOf(inner) if matches!(inner.kind, Global(_)) => false,
-        Int(_) | Float(_) | Str(_) | Local(_) | Null => false,
-        Unary(_, a) | Cast(a) | Member(a, _) | AddrOf(a) | Decay(a) => needs_unsafe(a, p),
-        Binary(_, a, b)
-        | Logical(_, a, b)
-        | PtrOffset(a, b)
-        | Comma(a, b)
-        | Index(a, b)
-        | Assign(a, b) => needs_unsafe(a, p) || needs_unsafe(b, p),
-        CompoundAssign(_, a, b, _) => needs_unsafe(a, p) || needs_unsafe(b, p),
-        IncDec { place, .. } => needs_unsafe(place, p),
-        Conditional(c, a, b) => needs_unsafe(c, p) || needs_unsafe(a, p) || needs_unsafe(b, p),
-        Call(_, args) => args.iter().any(|a| needs_unsafe(a, p)),
+        _ => e.children().into_iter().any(|c| needs_unsafe(c, p)),
     }
 }
 
@@ -1274,21 +1324,33 @@ fn mentions_state(e: &Expr, p: &Program) -> bool {
         Call(id, args) => {
             p.functions[id.0 as usize].uses_state || args.iter().any(|a| mentions_state(a, p))
         }
-        Int(_) | Float(_) | Str(_) | Local(_) | Null => false,
-        Unary(_, a) | Cast(a) | Member(a, _) | AddrOf(a) | Decay(a) | Deref(a) => {
-            mentions_state(a, p)
-        }
-        Binary(_, a, b)
-        | Logical(_, a, b)
-        | PtrOffset(a, b)
-        | PtrDiff(a, b)
-        | Comma(a, b)
-        | Index(a, b)
-        | Assign(a, b) => mentions_state(a, p) || mentions_state(b, p),
-        CompoundAssign(_, a, b, _) => mentions_state(a, p) || mentions_state(b, p),
-        IncDec { place, .. } => mentions_state(place, p),
-        Conditional(c, a, b) => {
-            mentions_state(c, p) || mentions_state(a, p) || mentions_state(b, p)
-        }
+        _ => e.children().into_iter().any(|c| mentions_state(c, p)),
     }
+}
+
+/// The program computes with distributions: it needs `ces_runtime::prob`.
+fn uses_prob(p: &Program) -> bool {
+    let prob_type = |t: &Type| match t {
+        Type::Array(e, _) => e.is_probabilistic(),
+        t => t.is_probabilistic(),
+    };
+    p.globals.iter().any(|g| prob_type(&g.ty))
+        || p.structs.iter().any(|s| s.compound_dual.is_some())
+        || p.functions.iter().any(|f| {
+            f.locals.iter().any(|l| prob_type(&l.ty))
+                || f.body.as_ref().is_some_and(|b| {
+                    let mut found = false;
+                    walk_stmts(&b.stmts, &mut |e| found |= mentions_prob(e));
+                    found
+                })
+        })
+}
+
+fn mentions_prob(e: &Expr) -> bool {
+    e.ty.is_probabilistic()
+        || matches!(
+            e.kind,
+            ExprKind::ProbStat(..) | ExprKind::Resolution | ExprKind::SetResolution(_)
+        )
+        || e.children().into_iter().any(mentions_prob)
 }

@@ -11,11 +11,23 @@ use crate::syntax::ast::{
 use std::collections::HashMap;
 use std::rc::Rc;
 
+mod prob;
+use prob::{ProbScope, RESOLUTION};
+
 /// Checks a translation unit. Errors are collected and checking goes on, so that one run reports
 /// as many independent mistakes as it can.
-pub fn check(unit: &ast::TranslationUnit, sources: &SourceMap) -> Result<Program, Vec<Diagnostic>> {
+/// `ces`: the CES extensions' names (`mean`, `UNIFORM1D`, ...) are known.
+pub fn check(
+    unit: &ast::TranslationUnit,
+    sources: &SourceMap,
+    ces: bool,
+) -> Result<Program, Vec<Diagnostic>> {
     let mut checker = Checker {
         sources,
+        ces,
+        prob_scopes: Vec::new(),
+        lifting: false,
+        mutation_log: Vec::new(),
         diagnostics: Vec::new(),
         structs: Vec::new(),
         globals: Vec::new(),
@@ -74,6 +86,14 @@ struct SwitchCtx {
 
 struct Checker<'a> {
     sources: &'a SourceMap,
+    ces: bool,
+    /// The probloops around the statement being checked, innermost last.
+    prob_scopes: Vec<ProbScope>,
+    /// The statement being checked is the body of a lifted statement: its condition must not
+    /// be probabilistic any more.
+    lifting: bool,
+    /// Locals marked `mut`, in order, so that a speculative check can be undone.
+    mutation_log: Vec<LocalId>,
     diagnostics: Vec<Diagnostic>,
     structs: Vec<StructDef>,
     globals: Vec<Global>,
@@ -398,10 +418,12 @@ impl<'a> Checker<'a> {
                 );
                 None
             }
-            TS::Prob(_) | TS::Compound(_) | TS::Fa => {
+            TS::Prob(kind) => Some(Type::Prob(prob::prob_ty(*kind))),
+            TS::Compound(spec) => self.compound_type(spec),
+            TS::Fa => {
                 self.error(
                     "E0207",
-                    "probabilistic types and function approximators are not implemented yet",
+                    "function approximators are not implemented yet",
                     span,
                     "CES extension",
                 );
@@ -494,6 +516,7 @@ impl<'a> Checker<'a> {
             fields: Vec::new(),
             complete: false,
             is_system,
+            compound_dual: None,
         });
         if let Some(tag) = tag {
             self.scopes
@@ -1006,6 +1029,13 @@ impl<'a> Checker<'a> {
     }
 
     fn initializer(&mut self, ty: &Type, init: &ast::Initializer) -> Checked<Init> {
+        if ty.is_probabilistic() {
+            let value = match init {
+                ast::Initializer::List(items, span) => self.list_constant(items, ty, *span)?,
+                ast::Initializer::Expr(e) => self.value_for(e, ty, "initialization")?,
+            };
+            return Some(Init::Expr(value));
+        }
         match init {
             ast::Initializer::Expr(e) => {
                 if let Type::Array(element, Some(n)) = ty {
@@ -1117,7 +1147,7 @@ impl<'a> Checker<'a> {
 
     fn condition(&mut self, e: &ast::Expr) -> Checked<Expr> {
         let c = self.rvalue(e)?;
-        if !c.ty.is_scalar() {
+        if !c.ty.is_scalar() && !matches!(c.ty, Type::Prob(_)) {
             let shown = self.show(&c.ty);
             self.error(
                 "E0301",
@@ -1132,11 +1162,13 @@ impl<'a> Checker<'a> {
 
     fn stmt(&mut self, stmt: &ast::Stmt, out: &mut Vec<Stmt>) {
         let line = self.line(stmt.span);
+        let lifting = std::mem::take(&mut self.lifting);
+        let speculation = self.speculate();
         let kind = match &stmt.kind {
             S::Decl(d) => return self.declaration(d, Some(out)),
             S::Expr(None) => return,
-            S::Expr(Some(e)) => match self.expr(e) {
-                Some(e) => StmtKind::Expr(e),
+            S::Expr(Some(e)) => match self.expr_stmt(e) {
+                Some(kind) => kind,
                 None => return,
             },
             S::Block(b) => {
@@ -1213,6 +1245,14 @@ impl<'a> Checker<'a> {
             S::Break => {
                 let ctx = self.func.as_ref().expect("in a function");
                 if ctx.loops == 0 && ctx.switches.is_empty() {
+                    if !self.prob_scopes.is_empty() {
+                        return self.error(
+                            "E0303",
+                            "`break` cannot leave a probloop body, which runs once per value",
+                            stmt.span,
+                            "the iteration ends at the end of the body",
+                        );
+                    }
                     return self.error(
                         "E0303",
                         "`break` statement not within a loop or switch",
@@ -1224,6 +1264,14 @@ impl<'a> Checker<'a> {
             }
             S::Continue => {
                 if self.func.as_ref().expect("in a function").loops == 0 {
+                    if !self.prob_scopes.is_empty() {
+                        return self.error(
+                            "E0303",
+                            "`continue` cannot leave a probloop body, which runs once per value",
+                            stmt.span,
+                            "the iteration ends at the end of the body",
+                        );
+                    }
                     return self.error(
                         "E0303",
                         "`continue` statement not within a loop",
@@ -1245,8 +1293,15 @@ impl<'a> Checker<'a> {
                         );
                     }
                     (Some(v), _) => {
-                        let Some(value) = self.rvalue(v) else { return };
-                        let Some(value) = self.assign_convert(value, &ret, "return") else {
+                        if !self.prob_scopes.is_empty() {
+                            return self.error(
+                                "E0370",
+                                "`return` inside a probloop body",
+                                stmt.span,
+                                "the body runs once per value: assign an out-variable instead",
+                            );
+                        }
+                        let Some(value) = self.value_for(v, &ret, "return") else {
                             return;
                         };
                         StmtKind::Return(Some(value))
@@ -1262,13 +1317,37 @@ impl<'a> Checker<'a> {
                     "not supported",
                 );
             }
-            S::ProbLoop(..) | S::Train(..) => {
+            S::ProbLoop(ins, outs, body) => match self.probloop(ins, outs, body, stmt.span) {
+                Some(kind) => kind,
+                None => return,
+            },
+            S::Train(..) => {
                 return self.error(
                     "E0207",
-                    "`probloop` and the training operator `<-` are not implemented yet",
+                    "the training operator `<-` is not implemented yet",
                     stmt.span,
                     "CES extension",
                 );
+            }
+        };
+        let kind = match probabilistic_condition(&kind) {
+            None => kind,
+            Some(c) if lifting => {
+                let span = c.span;
+                return self.error(
+                    "E0369",
+                    "this condition stays probabilistic even run once per value of the variables it names",
+                    span,
+                    "test `prob(...)` instead",
+                );
+            }
+            Some(_) => {
+                let checked = [Stmt { kind, line }];
+                self.restore(speculation);
+                match self.lift_stmt(stmt, &checked) {
+                    Some(kind) => kind,
+                    None => return,
+                }
             }
         };
         out.push(Stmt { kind, line });
@@ -1496,6 +1575,11 @@ impl<'a> Checker<'a> {
     }
 
     fn expr(&mut self, e: &ast::Expr) -> Checked<Expr> {
+        let checked = self.expr_unbound(e)?;
+        Some(self.substitute(checked))
+    }
+
+    fn expr_unbound(&mut self, e: &ast::Expr) -> Checked<Expr> {
         use ast::ExprKind as E;
         let span = e.span;
         let mk = |kind, ty| Some(Expr { kind, ty, span });
@@ -1563,6 +1647,15 @@ impl<'a> Checker<'a> {
             E::Assign(op, place, value) => self.assign(*op, place, value, span),
             E::Conditional(c, a, b) => {
                 let c = self.condition(c)?;
+                if c.ty.is_probabilistic() {
+                    self.error(
+                        "E0369",
+                        "the condition of `?:` is probabilistic",
+                        c.span,
+                        "write an `if`, which runs once per value, or test `prob(...)`",
+                    );
+                    return None;
+                }
                 let a = self.rvalue(a)?;
                 let b = self.rvalue(b)?;
                 let ty = if a.ty.is_arithmetic() && b.ty.is_arithmetic() {
@@ -1598,7 +1691,14 @@ impl<'a> Checker<'a> {
             E::Call(f, args) => self.call(f, args, span),
             E::Index(a, i) => {
                 let (a, i) = (self.expr(a)?, self.rvalue(i)?);
-                let (a, i) = if a.ty.is_integer() { (i, a) } else { (a, i) };
+                let (a, i) = if a.ty.is_integer() || matches!(a.ty, Type::Prob(_)) {
+                    (i, a)
+                } else {
+                    (a, i)
+                };
+                if matches!(i.ty, Type::Prob(p) if !p.is_float()) {
+                    return self.mixture(a, i, span);
+                }
                 if !i.ty.is_integer() {
                     self.error(
                         "E0312",
@@ -1652,6 +1752,9 @@ impl<'a> Checker<'a> {
             E::Cast(type_name, operand) => {
                 let to = self.type_name(type_name)?;
                 let value = self.rvalue(operand)?;
+                if to.is_probabilistic() || value.ty.is_probabilistic() {
+                    return self.prob_cast(to, value, span);
+                }
                 let ok = match (&to, &value.ty) {
                     (Type::Void, _) => true,
                     (t, v) if t.is_scalar() && v.is_scalar() => {
@@ -1693,6 +1796,15 @@ impl<'a> Checker<'a> {
             E::SizeofType(type_name) => {
                 let ty = self.type_name(type_name)?;
                 self.size_of(&ty, span)
+            }
+            E::List(_) => {
+                self.error(
+                    "E0351",
+                    "a list constant `{{value, prob}, ...}` can only be assigned to a probabilistic variable",
+                    span,
+                    "not assigned here",
+                );
+                None
             }
         }
     }
@@ -1765,6 +1877,11 @@ impl<'a> Checker<'a> {
                 );
                 None
             }
+            None if self.ces && *name.text == *RESOLUTION => Some(Expr {
+                kind: ExprKind::Resolution,
+                ty: INT,
+                span,
+            }),
             None => {
                 self.error(
                     "E0317",
@@ -1778,6 +1895,9 @@ impl<'a> Checker<'a> {
     }
 
     fn member(&mut self, base: Expr, field: &ast::Name, span: Span) -> Checked<Expr> {
+        if matches!(base.ty, Type::Compound(_)) {
+            return self.marginal(base, field, span);
+        }
         let Type::Struct(id) = base.ty else {
             let shown = self.show(&base.ty);
             self.error(
@@ -1820,6 +1940,9 @@ impl<'a> Checker<'a> {
             );
             return None;
         };
+        if let Some(result) = self.builtin_call(name, args, span) {
+            return result;
+        }
         let Some(Symbol::Function(id)) = self.lookup(&name.text).cloned() else {
             if self.lookup(&name.text).is_none() {
                 self.error(
@@ -1866,9 +1989,17 @@ impl<'a> Checker<'a> {
             self.diagnostics.push(d);
             return None;
         }
+        let mut values = Vec::new();
+        for arg in args {
+            values.push(self.rvalue(arg)?);
+        }
+        let by_value = values.iter().any(|v| v.ty.is_probabilistic())
+            && params.iter().all(|p| !p.is_probabilistic());
+        if by_value {
+            return self.prob_math(id, values, span);
+        }
         let mut checked = Vec::new();
-        for (i, arg) in args.iter().enumerate() {
-            let value = self.rvalue(arg)?;
+        for (i, value) in values.into_iter().enumerate() {
             let value = match params.get(i) {
                 Some(p) => self.assign_convert(value, p, "argument")?,
                 None => {
@@ -1934,6 +2065,15 @@ impl<'a> Checker<'a> {
             }
             UnaryOp::PreInc | UnaryOp::PreDec | UnaryOp::PostInc | UnaryOp::PostDec => {
                 let place = self.modifiable(operand)?;
+                if place.ty.is_probabilistic() {
+                    self.error(
+                        "E0324",
+                        "`++` and `--` on a distribution: write `x = x + 1` (or use probloop)",
+                        operand.span,
+                        "a distribution",
+                    );
+                    return None;
+                }
                 if !place.ty.is_scalar() {
                     let shown = self.show(&place.ty);
                     self.error(
@@ -1958,6 +2098,9 @@ impl<'a> Checker<'a> {
             }
             UnaryOp::Plus | UnaryOp::Neg | UnaryOp::BitNot => {
                 let v = self.rvalue(operand)?;
+                if v.ty.is_probabilistic() {
+                    return self.prob_unary(op, v, span);
+                }
                 let ok = if op == UnaryOp::BitNot {
                     v.ty.is_integer()
                 } else {
@@ -1983,6 +2126,9 @@ impl<'a> Checker<'a> {
             }
             UnaryOp::Not => {
                 let v = self.condition(operand)?;
+                if v.ty.is_probabilistic() {
+                    return self.prob_unary(op, v, span);
+                }
                 mk(ExprKind::Unary(UnOp::Not, Box::new(v)), INT)
             }
         }
@@ -2042,7 +2188,11 @@ impl<'a> Checker<'a> {
         match &place.kind {
             ExprKind::Local(id) => {
                 if let Some(ctx) = self.func.as_mut() {
-                    ctx.locals[id.0 as usize].mutable = true;
+                    let local = &mut ctx.locals[id.0 as usize];
+                    if !local.mutable {
+                        local.mutable = true;
+                        self.mutation_log.push(*id);
+                    }
                 }
             }
             ExprKind::Global(id) if exposed => self.globals[id.0 as usize].exposed = true,
@@ -2061,6 +2211,21 @@ impl<'a> Checker<'a> {
         span: Span,
     ) -> Checked<Expr> {
         let place = self.modifiable(place)?;
+        if matches!(place.kind, ExprKind::Resolution) {
+            if op.is_some() {
+                self.error(
+                    "E0363",
+                    format!("`{RESOLUTION}` can only be assigned with `=`"),
+                    span,
+                    "use `=`",
+                );
+                return None;
+            }
+            return self.resolution_assign(value, span);
+        }
+        if place.ty.is_probabilistic() {
+            return self.prob_assign(op, place, value, span);
+        }
         let value_checked = self.rvalue(value)?;
         let ty = place.ty.clone();
         let Some(op) = op else {
@@ -2157,12 +2322,11 @@ impl<'a> Checker<'a> {
     }
 
     fn binary(&mut self, op: BinaryOp, a: &ast::Expr, b: &ast::Expr, span: Span) -> Checked<Expr> {
-        if op == BinaryOp::Bayes {
-            self.error("E0207", "the Bayes operator `#` needs probabilistic operands, which are not implemented yet", span, "CES extension");
-            return None;
-        }
         let (a, b) = (self.rvalue(a), self.rvalue(b));
         let (a, b) = (a?, b?);
+        if op == BinaryOp::Bayes || a.ty.is_probabilistic() || b.ty.is_probabilistic() {
+            return self.prob_binary(op, a, b, span);
+        }
         if matches!(op, BinaryOp::And | BinaryOp::Or) {
             for operand in [&a, &b] {
                 if !operand.ty.is_scalar() {
@@ -2234,6 +2398,9 @@ impl<'a> Checker<'a> {
 
     /// The implicit conversion of assignment, arguments, returns and initialisers.
     fn assign_convert(&mut self, value: Expr, to: &Type, context: &str) -> Checked<Expr> {
+        if to.is_probabilistic() || value.ty.is_probabilistic() {
+            return self.prob_convert(value, to, context);
+        }
         let from = &value.ty;
         let ok = match (to, from) {
             (t, f) if t == f => true,
@@ -2258,6 +2425,24 @@ impl<'a> Checker<'a> {
         }
         Some(convert(value, to))
     }
+}
+
+/// The condition of an `if` or a loop, if it is a distribution: the statement must be lifted.
+fn probabilistic_condition(kind: &StmtKind) -> Option<&Expr> {
+    let cond = match kind {
+        StmtKind::If(c, ..) => c,
+        StmtKind::Loop(Loop { cond: Some(c), .. }) => c,
+        StmtKind::Block(b) => match b.stmts.last() {
+            // `for` is a block ending in its loop.
+            Some(Stmt {
+                kind: StmtKind::Loop(Loop { cond: Some(c), .. }),
+                ..
+            }) => c,
+            _ => return None,
+        },
+        _ => return None,
+    };
+    cond.ty.is_probabilistic().then_some(cond)
 }
 
 /// `const char *` and `char *` are one type to cesc (qualifiers behind pointers are not tracked).
@@ -2378,8 +2563,12 @@ fn cast(value: Expr, to: &Type, span: Span) -> Expr {
 fn is_lvalue(e: &Expr) -> bool {
     matches!(
         e.kind,
-        ExprKind::Local(_) | ExprKind::Global(_) | ExprKind::Index(..) | ExprKind::Deref(_)
-    ) || matches!(&e.kind, ExprKind::Member(base, _) if is_lvalue(base))
+        ExprKind::Local(_)
+            | ExprKind::Global(_)
+            | ExprKind::Index(..)
+            | ExprKind::Deref(_)
+            | ExprKind::Resolution
+    ) || matches!(&e.kind, ExprKind::Member(base, _) | ExprKind::Marginal(base, _) if is_lvalue(base))
 }
 
 fn is_null_constant(e: &Expr) -> bool {

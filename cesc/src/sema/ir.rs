@@ -89,6 +89,31 @@ pub enum StmtKind {
     Break,
     Continue,
     Return(Option<Expr>),
+    /// An explicit `probloop`, or a statement lifted into one (see docs/language.md).
+    ProbLoop(ProbLoop),
+}
+
+/// Runs `body` once per combination of the values of `ins`, weighted by its probability, and
+/// collects what `outs` hold into new distributions.
+#[derive(Clone, Debug)]
+pub struct ProbLoop {
+    pub ins: Vec<Binding>,
+    pub outs: Vec<Binding>,
+    /// Conventional locals of the enclosing function that the body writes: each iteration works
+    /// on its own copy, so no iteration sees another's writes.
+    pub private: Vec<LocalId>,
+    pub body: Block,
+    /// A lifted statement: every iteration contributes every out-variable, assigned or not.
+    pub implicit: bool,
+}
+
+/// A probabilistic place and the conventional local that stands for it inside a probloop body.
+#[derive(Clone, Debug)]
+pub struct Binding {
+    pub place: Expr,
+    pub dual: LocalId,
+    /// For an out-variable of an explicit probloop: set when an iteration assigns it.
+    pub assigned: Option<LocalId>,
 }
 
 #[derive(Clone, Debug)]
@@ -200,6 +225,59 @@ pub enum ExprKind {
     Decay(Box<Expr>),
     /// A null pointer constant converted to a pointer type.
     Null,
+    /// A distribution made from conventional values; its type is the expression's.
+    ProbConst(ProbConst),
+    /// Element-wise operations on independent distributions (operands already of `ty`'s kind,
+    /// except that comparisons and `!` yield a probbool from operands of one common kind).
+    ProbUnary(UnOp, Box<Expr>),
+    ProbBinary(BinOp, Box<Expr>, Box<Expr>),
+    ProbLogical(bool, Box<Expr>, Box<Expr>),
+    /// A math function of the C library applied value by value to probfloat arguments.
+    ProbMath(FunctionId, Vec<Expr>),
+    /// A distribution converted to another probabilistic type (e.g. probint to probfloat).
+    ProbConvert(Box<Expr>),
+    /// A statistic of a distribution, as `double`.
+    ProbStat(Stat, Box<Expr>),
+    /// `a # b`, the Bayes operator.
+    Bayes(Box<Expr>, Box<Expr>),
+    Inverse(Box<Expr>),
+    /// `probtrunc(x, bound)`.
+    Trunc(Box<Expr>, Box<Expr>),
+    /// An array of distributions indexed by a probint: their mixture.
+    Mixture(Box<Expr>, Box<Expr>),
+    /// A compound's marginal distribution over one field.
+    Marginal(Box<Expr>, usize),
+    /// `c.f = value` outside a probloop: the field's marginal replaced, independent of the rest.
+    SetMarginal(Box<Expr>, usize, Box<Expr>),
+    /// The system variable `prob_dist_resolution`, read and written.
+    Resolution,
+    SetResolution(Box<Expr>),
+    /// `probprint(x)`: prints a distribution in CES's list syntax.
+    ProbPrint(Box<Expr>),
+}
+
+#[derive(Clone, Debug)]
+pub enum ProbConst {
+    /// A single value with probability 1.
+    Dirac(Box<Expr>),
+    /// `{{value, prob}, ...}`: values of the dual type, probabilities as double.
+    List(Vec<(Expr, Expr)>),
+    /// `UNIFORM1D(lo, hi)`
+    Uniform(Box<Expr>, Box<Expr>),
+    /// `NORMAL1D(mean, variance)`
+    Normal(Box<Expr>, Box<Expr>),
+    /// `UNIFORM3D(lo, hi, ...)` for a compound: one interval per field.
+    UniformJoint(Vec<(Expr, Expr)>),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stat {
+    Mean,
+    MaxLikelihood,
+    Median,
+    Variance,
+    /// `prob(e)`: the probability that `e` is non-zero.
+    Prob,
 }
 
 impl Expr {
@@ -211,24 +289,152 @@ impl Expr {
         }
     }
 
-    /// Evaluating it may change something or call something: it must be evaluated exactly once.
-    pub fn has_side_effects(&self) -> bool {
+    /// The operands, in evaluation order.
+    pub fn children(&self) -> Vec<&Expr> {
         use ExprKind::*;
         match &self.kind {
-            Int(_) | Float(_) | Str(_) | Local(_) | Global(_) | Null => false,
-            Assign(..) | CompoundAssign(..) | IncDec { .. } | Call(..) => true,
-            Unary(_, e) | Cast(e) | Member(e, _) | Deref(e) | AddrOf(e) | Decay(e) => {
-                e.has_side_effects()
-            }
+            Int(_) | Float(_) | Str(_) | Local(_) | Global(_) | Null | Resolution => vec![],
+            Unary(_, e)
+            | Cast(e)
+            | Member(e, _)
+            | Deref(e)
+            | AddrOf(e)
+            | Decay(e)
+            | ProbUnary(_, e)
+            | ProbConvert(e)
+            | ProbStat(_, e)
+            | Inverse(e)
+            | Marginal(e, _)
+            | SetResolution(e)
+            | ProbPrint(e) => vec![e],
             Binary(_, a, b)
             | Logical(_, a, b)
             | PtrOffset(a, b)
             | PtrDiff(a, b)
             | Comma(a, b)
-            | Index(a, b) => a.has_side_effects() || b.has_side_effects(),
+            | Index(a, b)
+            | Assign(a, b)
+            | CompoundAssign(_, a, b, _)
+            | ProbBinary(_, a, b)
+            | ProbLogical(_, a, b)
+            | Bayes(a, b)
+            | Trunc(a, b)
+            | Mixture(a, b)
+            | SetMarginal(a, _, b) => vec![a, b],
+            IncDec { place, .. } => vec![place],
+            Conditional(c, a, b) => vec![c, a, b],
+            Call(_, args) | ProbMath(_, args) => args.iter().collect(),
+            ProbConst(c) => match c {
+                self::ProbConst::Dirac(e) => vec![e],
+                self::ProbConst::Uniform(a, b) | self::ProbConst::Normal(a, b) => vec![a, b],
+                self::ProbConst::List(pairs) | self::ProbConst::UniformJoint(pairs) => {
+                    pairs.iter().flat_map(|(a, b)| [a, b]).collect()
+                }
+            },
+        }
+    }
+
+    /// Evaluating it may change something or call something: it must be evaluated exactly once.
+    pub fn has_side_effects(&self) -> bool {
+        use ExprKind::*;
+        match &self.kind {
+            Int(_) | Float(_) | Str(_) | Local(_) | Global(_) | Null | Resolution => false,
+            Assign(..)
+            | CompoundAssign(..)
+            | IncDec { .. }
+            | Call(..)
+            | SetMarginal(..)
+            | SetResolution(_)
+            | ProbPrint(_) => true,
+            Unary(_, e)
+            | Cast(e)
+            | Member(e, _)
+            | Deref(e)
+            | AddrOf(e)
+            | Decay(e)
+            | ProbUnary(_, e)
+            | ProbConvert(e)
+            | ProbStat(_, e)
+            | Inverse(e)
+            | Marginal(e, _) => e.has_side_effects(),
+            Binary(_, a, b)
+            | Logical(_, a, b)
+            | PtrOffset(a, b)
+            | PtrDiff(a, b)
+            | Comma(a, b)
+            | Index(a, b)
+            | ProbBinary(_, a, b)
+            | ProbLogical(_, a, b)
+            | Bayes(a, b)
+            | Trunc(a, b)
+            | Mixture(a, b) => a.has_side_effects() || b.has_side_effects(),
+            ProbMath(_, args) => args.iter().any(Expr::has_side_effects),
+            ProbConst(c) => match c {
+                self::ProbConst::Dirac(e) => e.has_side_effects(),
+                self::ProbConst::Uniform(a, b) | self::ProbConst::Normal(a, b) => {
+                    a.has_side_effects() || b.has_side_effects()
+                }
+                self::ProbConst::List(pairs) | self::ProbConst::UniformJoint(pairs) => pairs
+                    .iter()
+                    .any(|(a, b)| a.has_side_effects() || b.has_side_effects()),
+            },
             Conditional(c, a, b) => {
                 c.has_side_effects() || a.has_side_effects() || b.has_side_effects()
             }
         }
+    }
+}
+
+pub fn walk_block(block: &Block, f: &mut impl FnMut(&Expr)) {
+    walk_stmts(&block.stmts, f)
+}
+
+/// Every expression in `stmts`, nested statements included.
+pub fn walk_stmts(stmts: &[Stmt], f: &mut impl FnMut(&Expr)) {
+    for s in stmts {
+        match &s.kind {
+            StmtKind::Let(_, init) => walk_init(init, f),
+            StmtKind::Expr(e) => f(e),
+            StmtKind::Block(b) => walk_block(b, f),
+            StmtKind::If(c, then, otherwise) => {
+                f(c);
+                walk_block(then, f);
+                if let Some(b) = otherwise {
+                    walk_block(b, f);
+                }
+            }
+            StmtKind::Loop(l) => {
+                if let Some(c) = &l.cond {
+                    f(c);
+                }
+                walk_block(&l.body, f);
+                if let Some(step) = &l.step {
+                    f(step);
+                }
+            }
+            StmtKind::Switch(sw) => {
+                f(&sw.scrutinee);
+                walk_stmts(&sw.decls, f);
+                for arm in &sw.arms {
+                    walk_stmts(&arm.body, f);
+                }
+            }
+            StmtKind::Return(Some(e)) => f(e),
+            StmtKind::Break | StmtKind::Continue | StmtKind::Return(None) => {}
+            StmtKind::ProbLoop(l) => {
+                for b in l.ins.iter().chain(&l.outs) {
+                    f(&b.place);
+                }
+                walk_block(&l.body, f);
+            }
+        }
+    }
+}
+
+pub fn walk_init(init: &Init, f: &mut impl FnMut(&Expr)) {
+    match init {
+        Init::Expr(e) => f(e),
+        Init::List(items) => items.iter().for_each(|i| walk_init(i, f)),
+        Init::Zero | Init::Str(_) => {}
     }
 }

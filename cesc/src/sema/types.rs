@@ -149,6 +149,54 @@ pub enum Type {
     Array(Box<Type>, Option<u64>),
     Function(Box<FunctionType>),
     Struct(StructId),
+    /// `probchar`, `probint`, `probfloat`, `probbool`: a distribution over the dual's values.
+    Prob(ProbTy),
+    /// A `compound`: a joint distribution over its fields, each itself probabilistic.
+    Compound(StructId),
+}
+
+/// The probabilistic types, each the dual of a conventional one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ProbTy {
+    Char,
+    Int,
+    Float,
+    Bool,
+}
+
+impl ProbTy {
+    /// The conventional type whose values the distribution ranges over.
+    pub fn dual(self) -> Type {
+        match self {
+            ProbTy::Char => Type::Int(IntTy::Char),
+            ProbTy::Int => Type::Int(IntTy::Int),
+            ProbTy::Float => Type::Float,
+            ProbTy::Bool => Type::Int(IntTy::Bool),
+        }
+    }
+
+    /// The probabilistic type that holds values of an arithmetic type.
+    pub fn of(ty: &Type) -> ProbTy {
+        match ty {
+            Type::Float | Type::Double => ProbTy::Float,
+            Type::Int(IntTy::Bool) => ProbTy::Bool,
+            Type::Int(IntTy::Char | IntTy::SChar | IntTy::UChar) => ProbTy::Char,
+            _ => ProbTy::Int,
+        }
+    }
+
+    pub fn is_float(self) -> bool {
+        self == ProbTy::Float
+    }
+
+    pub fn c_name(self) -> &'static str {
+        match self {
+            ProbTy::Char => "probchar",
+            ProbTy::Int => "probint",
+            ProbTy::Float => "probfloat",
+            ProbTy::Bool => "probbool",
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -212,6 +260,23 @@ impl Type {
         }
     }
 
+    pub fn is_probabilistic(&self) -> bool {
+        matches!(self, Type::Prob(_) | Type::Compound(_))
+    }
+
+    /// Values of this type own heap memory (distributions): Rust copies them with `.clone()`.
+    pub fn is_copy(&self, structs: &[StructDef]) -> bool {
+        match self {
+            Type::Prob(_) | Type::Compound(_) => false,
+            Type::Array(element, _) => element.is_copy(structs),
+            Type::Struct(id) => structs[id.0 as usize]
+                .fields
+                .iter()
+                .all(|f| f.ty.is_copy(structs)),
+            _ => true,
+        }
+    }
+
     pub fn promoted(&self) -> Type {
         match self {
             Type::Int(i) => Type::Int(i.promote()),
@@ -229,6 +294,8 @@ pub struct StructDef {
     pub complete: bool,
     /// Declared in a system header: provided by the runtime (e.g. `FILE`).
     pub is_system: bool,
+    /// For a compound: the struct of its fields' duals, which a `probloop` body works with.
+    pub compound_dual: Option<StructId>,
 }
 
 #[derive(Clone, Debug)]
@@ -240,7 +307,7 @@ pub struct Field {
 /// Sizes and alignments, needed by `sizeof`; the same as gcc's on x86-64 and as Rust's `repr(C)`.
 pub fn size_align(ty: &Type, structs: &[StructDef]) -> Option<(u64, u64)> {
     Some(match ty {
-        Type::Void | Type::Function(_) => return None,
+        Type::Void | Type::Function(_) | Type::Prob(_) | Type::Compound(_) => return None,
         Type::Int(i) => (i.size(), i.size()),
         Type::Float => (4, 4),
         Type::Double | Type::Pointer(_) => (8, 8),
@@ -286,6 +353,11 @@ impl fmt::Display for CType<'_> {
             Type::Array(t, None) => write!(f, "{}[]", show(t)),
             Type::Function(ft) => write!(f, "function returning {}", show(&ft.ret)),
             Type::Struct(id) => write!(f, "struct {}", self.structs[id.0 as usize].name),
+            Type::Prob(p) => write!(f, "{}", p.c_name()),
+            Type::Compound(id) => match self.structs[id.0 as usize].name.as_str() {
+                name if name.starts_with("anonymous_") => write!(f, "compound"),
+                name => write!(f, "compound {name}"),
+            },
         }
     }
 }

@@ -255,7 +255,7 @@ pub enum StmtKind {
     Goto(Name),
     Labeled(Name, Box<Stmt>),
     /// `probloop(in; out) body`.
-    ProbLoop(Vec<Name>, Vec<Name>, Box<Stmt>),
+    ProbLoop(Vec<Expr>, Vec<Expr>, Box<Stmt>),
     /// `target <- value;`: the training operator.
     Train(Expr, Expr),
 }
@@ -352,6 +352,8 @@ pub enum ExprKind {
     Cast(Box<TypeName>, Box<Expr>),
     SizeofExpr(Box<Expr>),
     SizeofType(Box<TypeName>),
+    /// A CES list constant `{{value, prob}, ...}`, only as the right side of `=`.
+    List(Vec<Initializer>),
 }
 
 /// Value and suffix of a C integer constant; `None` if it does not fit 64 bits or is malformed.

@@ -21,6 +21,7 @@ const SYSTEM_HEADERS: &[(&str, &str)] = &[
     ("ctype.h", include_str!("../../include/ctype.h")),
     ("stddef.h", include_str!("../../include/stddef.h")),
     ("limits.h", include_str!("../../include/limits.h")),
+    ("ces.h", include_str!("../../include/ces.h")),
 ];
 
 /// Deeper than any sane program nests its headers; stops a header that includes itself.
@@ -77,6 +78,16 @@ pub fn preprocess(
         depth: 0,
     };
     pp.predefine();
+    if dialect == Dialect::Ces {
+        let (name, text) = SYSTEM_HEADERS
+            .iter()
+            .find(|(n, _)| *n == "ces.h")
+            .expect("built in");
+        let prelude = pp
+            .sources
+            .add(format!("<{name}>"), None, text.to_string(), true);
+        pp.run_file(prelude);
+    }
     pp.run_file(entry);
     (pp.output, pp.diagnostics)
 }
