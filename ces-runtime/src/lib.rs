@@ -5,6 +5,7 @@
 //! so that stdout is flushed and the C exit status is honoured.
 
 pub mod libc;
+pub mod prob;
 
 use core::ptr;
 

@@ -1,0 +1,73 @@
+//! C's comparison operators between distributions: each gives a `probbool`, the distribution of
+//! the comparison's 0/1 outcome under independence.
+
+use super::discrete::ProbInt;
+use super::scalar::Scalar;
+
+/// A C relational or equality operator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cmp {
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    Eq,
+    Ne,
+}
+
+/// The `probbool` of `x cmp y` from `P(x < y)`, `P(y < x)` and `P(x = y)`.
+pub(crate) fn outcome<S: Scalar>(cmp: Cmp, less: S, greater: S, equal: S) -> ProbInt<S> {
+    let (yes, no) = match cmp {
+        Cmp::Lt => (less, greater + equal),
+        Cmp::Le => (less + equal, greater),
+        Cmp::Gt => (greater, less + equal),
+        Cmp::Ge => (greater + equal, less),
+        Cmp::Eq => (equal, less + greater),
+        Cmp::Ne => (less + greater, equal),
+    };
+    ProbInt::from_weights(vec![(0, no), (1, yes)])
+        .expect("the outcomes of a comparison carry all the mass of both operands")
+}
+
+/// `P(X < Y)` for independent `X` uniform on `[x, x + wx]` and `Y` uniform on `[y, y + wy]`
+/// (a width of 0 is a point): exact, so comparisons of piecewise-constant densities are exact.
+pub(crate) fn less_of_cells(x: f64, wx: f64, y: f64, wy: f64) -> f64 {
+    if wy == 0.0 {
+        return if wx == 0.0 {
+            f64::from(x < y)
+        } else {
+            ((y - x) / wx).clamp(0.0, 1.0)
+        };
+    }
+    // G(t) = ∫_{-∞}^{t} P(X < s) ds, so P(X < Y) = (G(y + wy) - G(y)) / wy.
+    let g = |t: f64| {
+        if wx == 0.0 {
+            (t - x).max(0.0)
+        } else if t <= x {
+            0.0
+        } else if t < x + wx {
+            (t - x) * (t - x) / (2.0 * wx)
+        } else {
+            wx / 2.0 + (t - x - wx)
+        }
+    };
+    ((g(y + wy) - g(y)) / wy).clamp(0.0, 1.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cell_comparison_closed_forms() {
+        // Two independent U(0,1): P(X < Y) = 1/2.
+        assert!((less_of_cells(0.0, 1.0, 0.0, 1.0) - 0.5).abs() < 1e-15);
+        // U(0,1) against the point 0.3.
+        assert!((less_of_cells(0.0, 1.0, 0.3, 0.0) - 0.3).abs() < 1e-15);
+        // The point 0.3 against U(0,1): P(0.3 < Y) = 0.7.
+        assert!((less_of_cells(0.3, 0.0, 0.0, 1.0) - 0.7).abs() < 1e-15);
+        // Disjoint cells.
+        assert_eq!(less_of_cells(0.0, 1.0, 2.0, 1.0), 1.0);
+        assert_eq!(less_of_cells(2.0, 1.0, 0.0, 1.0), 0.0);
+    }
+}
