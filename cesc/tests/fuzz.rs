@@ -1,5 +1,5 @@
-//! The front end and checker must never panic: random bytes, and corpus programs with tokens
-//! deleted, duplicated or swapped, only ever produce diagnostics.
+//! The front end and checker must never panic: random bytes, and corpus programs (C and CES)
+//! with tokens deleted, duplicated or swapped, only ever produce diagnostics.
 
 use cesc::driver::{Options, Session};
 use proptest::prelude::*;
@@ -12,19 +12,30 @@ fn compile(name: &str, text: String) {
     let _ = cesc::diagnostic::render(&session.sources, &session.diagnostics);
 }
 
-fn corpus() -> Vec<String> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/c/run");
-    let mut files: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .flatten()
-        .map(|e| e.path())
-        .collect();
-    files.sort();
-    files
-        .iter()
-        .filter(|p| p.extension().is_some_and(|x| x == "c"))
-        .map(|p| std::fs::read_to_string(p).unwrap())
-        .collect()
+/// The C corpus and the CES programs, each with the file name its dialect needs.
+fn corpus() -> Vec<(&'static str, String)> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dirs = [
+        ("../tests/c/run", "c", "mutated.c"),
+        ("../tests/ces/run", "ces", "mutated.ces"),
+        ("../programs/paper", "ces", "mutated.ces"),
+    ];
+    let mut programs = Vec::new();
+    for (dir, ext, name) in dirs {
+        let mut files: Vec<_> = std::fs::read_dir(root.join(dir))
+            .unwrap()
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == ext))
+            .collect();
+        files.sort();
+        programs.extend(
+            files
+                .iter()
+                .map(|p| (name, std::fs::read_to_string(p).unwrap())),
+        );
+    }
+    programs
 }
 
 proptest! {
@@ -39,7 +50,7 @@ proptest! {
     #[test]
     fn mutated_programs_never_panic(which in 0usize..1000, edits in proptest::collection::vec((0usize..10_000, 0u8..3), 1..6)) {
         let programs = corpus();
-        let text = &programs[which % programs.len()];
+        let (name, text) = &programs[which % programs.len()];
         // Mutate at the granularity of whitespace-separated words: close to tokens, and cheap.
         let mut words: Vec<&str> = text.split_inclusive(char::is_whitespace).collect();
         for (at, kind) in edits {
@@ -51,6 +62,6 @@ proptest! {
                 _ => { let j = (at / 7) % words.len(); words.swap(i, j); }
             }
         }
-        compile("mutated.c", words.concat());
+        compile(name, words.concat());
     }
 }

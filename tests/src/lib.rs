@@ -2,4 +2,5 @@
 //! running both.
 
 pub mod batch;
+pub mod randprob;
 pub mod randprog;

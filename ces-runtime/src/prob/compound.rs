@@ -26,6 +26,24 @@ pub enum Marginal<S = f64> {
     Float(ProbFloat<S>),
 }
 
+impl<S: Scalar> Marginal<S> {
+    /// The marginal of an integer dimension (the compiler only asks for it on one).
+    pub fn into_int(self) -> ProbInt<S> {
+        match self {
+            Marginal::Int(d) => d,
+            Marginal::Float(_) => unreachable!("integer marginal of a float dimension"),
+        }
+    }
+
+    /// The marginal as a `probfloat`; an integer dimension converts exactly.
+    pub fn into_float(self) -> ProbFloat<S> {
+        match self {
+            Marginal::Int(d) => d.to_float(),
+            Marginal::Float(d) => d,
+        }
+    }
+}
+
 /// A joint distribution over `dims()` dimensions: cells with a point (an exact value per exact
 /// dimension, a cell centre per continuous one) and a mass. Invariants as for the
 /// one-dimensional types: points sorted lexicographically and unique, masses > 0 summing to 1.

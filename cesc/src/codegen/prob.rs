@@ -112,6 +112,9 @@ impl Gen<'_> {
             }
             return format!("{{ {prelude}{} }}", p.text);
         }
+        if let ExprKind::ProbConst(c) = &e.kind {
+            return self.prob_const(c, &e.ty, scope, true).at(Prec::Postfix);
+        }
         self.value(e, scope).at(Prec::Postfix)
     }
 
@@ -127,12 +130,12 @@ impl Gen<'_> {
     pub(super) fn prob_value(&mut self, e: &Expr, scope: Option<&FnScope>) -> Code {
         let is_float = e.ty == Type::Prob(ProbTy::Float);
         match &e.kind {
-            ExprKind::ProbConst(c) => self.prob_const(c, &e.ty, scope),
+            ExprKind::ProbConst(c) => self.prob_const(c, &e.ty, scope, false),
             ExprKind::ProbUnary(op, a) => {
                 let r = self.prob_receiver(a, scope);
                 let a_float = a.ty == Type::Prob(ProbTy::Float);
                 match op {
-                    UnOp::Neg if is_float => self.fallible(format!("{r}.neg()")),
+                    UnOp::Neg if is_float => code(format!("{r}.neg()"), Prec::Postfix),
                     UnOp::Not if a_float => code(
                         format!("{r}.compare(&prob::ProbFloat::dirac(0.0), prob::Cmp::Eq)"),
                         Prec::Postfix,
@@ -217,17 +220,14 @@ impl Gen<'_> {
             }
             ExprKind::ProbStat(stat, a) => {
                 let r = self.prob_receiver(a, scope);
-                let a_float = a.ty == Type::Prob(ProbTy::Float);
-                let text = match stat {
-                    Stat::Mean => format!("{r}.mean()"),
-                    Stat::Variance => format!("{r}.variance()"),
-                    Stat::Prob => format!("{r}.prob_true()"),
-                    Stat::MaxLikelihood if a_float => format!("{r}.ml()"),
-                    Stat::Median if a_float => format!("{r}.median()"),
-                    Stat::MaxLikelihood => format!("{r}.ml() as f64"),
-                    Stat::Median => format!("{r}.median() as f64"),
+                let method = match stat {
+                    Stat::Mean => "mean",
+                    Stat::Variance => "variance",
+                    Stat::Prob => "prob_true",
+                    Stat::MaxLikelihood => "ml",
+                    Stat::Median => "median",
                 };
-                code(text, Prec::Cast)
+                code(format!("{r}.{method}()"), Prec::Postfix)
             }
             ExprKind::Bayes(a, b) => {
                 let r = self.prob_receiver(a, scope);
@@ -251,7 +251,10 @@ impl Gen<'_> {
             ExprKind::Marginal(c, field) => {
                 let r = self.prob_receiver(c, scope);
                 let which = if is_float { "float" } else { "int" };
-                code(format!("{r}.marginal_{which}({field})"), Prec::Postfix)
+                code(
+                    format!("{r}.marginal({field}).into_{which}()"),
+                    Prec::Postfix,
+                )
             }
             ExprKind::SetMarginal(c, field, value) => {
                 let which = if value.ty == Type::Prob(ProbTy::Float) {
@@ -265,7 +268,10 @@ impl Gen<'_> {
                 let call = self.fallible(format!(
                     "{place}.set_marginal({field}, prob::Marginal::{which}({v}))"
                 ));
-                with_prelude(prelude, call)
+                code(
+                    format!("{{ {prelude}{place} = {}; }}", call.text),
+                    Prec::Block,
+                )
             }
             ExprKind::Resolution => code("prob::resolution() as i32", Prec::Cast),
             ExprKind::SetResolution(v) => {
@@ -281,23 +287,36 @@ impl Gen<'_> {
         }
     }
 
-    fn prob_const(&mut self, c: &ProbConst, ty: &Type, scope: Option<&FnScope>) -> Code {
+    /// A constant; as a method `receiver`, nothing tells Rust its mass type, so the path names
+    /// the type with its default (`<prob::ProbFloat>::dirac(…)`).
+    fn prob_const(
+        &mut self,
+        c: &ProbConst,
+        ty: &Type,
+        scope: Option<&FnScope>,
+        receiver: bool,
+    ) -> Code {
         let float = *ty == Type::Prob(ProbTy::Float);
         let (kind, scalar) = if float {
             ("ProbFloat", "f64")
         } else {
             ("ProbInt", "i64")
         };
+        let kind = if receiver {
+            format!("<prob::{kind}>")
+        } else {
+            format!("prob::{kind}")
+        };
         match c {
             ProbConst::Dirac(v) => match literal(v) {
-                Some(v) => code(format!("prob::{kind}::dirac({v})"), Prec::Postfix),
+                Some(v) => code(format!("{kind}::dirac({v})"), Prec::Postfix),
                 None if float => {
                     let v = self.value(v, scope).at(Prec::Cast);
-                    self.fallible(format!("prob::ProbFloat::try_dirac({v} as f64)"))
+                    self.fallible(format!("{kind}::try_dirac({v} as f64)"))
                 }
                 None => {
                     let v = self.value(v, scope).at(Prec::Cast);
-                    code(format!("prob::ProbInt::dirac({v} as i64)"), Prec::Postfix)
+                    code(format!("{kind}::dirac({v} as i64)"), Prec::Postfix)
                 }
             },
             ProbConst::List(pairs) => {
@@ -315,7 +334,7 @@ impl Gen<'_> {
                         format!("({v}, {p})")
                     })
                     .collect();
-                self.fallible(format!("prob::{kind}::from_list(&[{}])", items.join(", ")))
+                self.fallible(format!("{kind}::from_list(&[{}])", items.join(", ")))
             }
             ProbConst::Uniform(lo, hi) | ProbConst::Normal(lo, hi) => {
                 let which = if matches!(c, ProbConst::Uniform(..)) {
@@ -332,7 +351,7 @@ impl Gen<'_> {
                         format!("{} as i64", hi.at(Prec::Cast)),
                     )
                 };
-                self.fallible(format!("prob::{kind}::{which}({lo}, {hi})"))
+                self.fallible(format!("{kind}::{which}({lo}, {hi})"))
             }
             ProbConst::UniformJoint(bounds) => {
                 let Type::Compound(id) = ty else {
@@ -388,7 +407,8 @@ impl Gen<'_> {
                         ""
                     }
                 );
-                loops.push((format!("for ({point}, {mass}) in &{cells} {{"), mass, bind));
+                let header = format!("for ({point}, {mass}) in &{cells} {{");
+                loops.push((header, format!("*{mass}"), bind));
                 continuous.push(format!("{source}.is_continuous()"));
             } else {
                 let _ = writeln!(out, "let {cells} = {source}.support().to_vec();");
@@ -427,6 +447,11 @@ impl Gen<'_> {
             };
             let _ = writeln!(out, "let mut {acc} = {kind};");
             accumulators.push(acc);
+        }
+        // Without inputs the body runs once, in a block of its own so that its bindings do not
+        // shadow the places the results are stored to.
+        if loops.is_empty() {
+            out.push_str("{\n");
         }
         for (header, _, _) in &loops {
             let _ = writeln!(out, "{header}");
@@ -492,7 +517,7 @@ impl Gen<'_> {
             }
         }
         self.prob_frames.pop();
-        for _ in &loops {
+        for _ in 0..loops.len().max(1) {
             out.push_str("}\n");
         }
         for (b, acc) in l.outs.iter().zip(&accumulators) {

@@ -391,41 +391,55 @@ pub fn walk_block(block: &Block, f: &mut impl FnMut(&Expr)) {
 
 /// Every expression in `stmts`, nested statements included.
 pub fn walk_stmts(stmts: &[Stmt], f: &mut impl FnMut(&Expr)) {
+    visit_stmts(stmts, f, &mut |_| {});
+}
+
+/// Every probloop in `stmts`, nested ones included, outermost first.
+pub fn walk_probloops(stmts: &[Stmt], f: &mut impl FnMut(&ProbLoop)) {
+    visit_stmts(stmts, &mut |_| {}, f);
+}
+
+fn visit_stmts(
+    stmts: &[Stmt],
+    on_expr: &mut impl FnMut(&Expr),
+    on_loop: &mut impl FnMut(&ProbLoop),
+) {
     for s in stmts {
         match &s.kind {
-            StmtKind::Let(_, init) => walk_init(init, f),
-            StmtKind::Expr(e) => f(e),
-            StmtKind::Block(b) => walk_block(b, f),
+            StmtKind::Let(_, init) => walk_init(init, on_expr),
+            StmtKind::Expr(e) => on_expr(e),
+            StmtKind::Block(b) => visit_stmts(&b.stmts, on_expr, on_loop),
             StmtKind::If(c, then, otherwise) => {
-                f(c);
-                walk_block(then, f);
+                on_expr(c);
+                visit_stmts(&then.stmts, on_expr, on_loop);
                 if let Some(b) = otherwise {
-                    walk_block(b, f);
+                    visit_stmts(&b.stmts, on_expr, on_loop);
                 }
             }
             StmtKind::Loop(l) => {
                 if let Some(c) = &l.cond {
-                    f(c);
+                    on_expr(c);
                 }
-                walk_block(&l.body, f);
+                visit_stmts(&l.body.stmts, on_expr, on_loop);
                 if let Some(step) = &l.step {
-                    f(step);
+                    on_expr(step);
                 }
             }
             StmtKind::Switch(sw) => {
-                f(&sw.scrutinee);
-                walk_stmts(&sw.decls, f);
+                on_expr(&sw.scrutinee);
+                visit_stmts(&sw.decls, on_expr, on_loop);
                 for arm in &sw.arms {
-                    walk_stmts(&arm.body, f);
+                    visit_stmts(&arm.body, on_expr, on_loop);
                 }
             }
-            StmtKind::Return(Some(e)) => f(e),
+            StmtKind::Return(Some(e)) => on_expr(e),
             StmtKind::Break | StmtKind::Continue | StmtKind::Return(None) => {}
             StmtKind::ProbLoop(l) => {
+                on_loop(l);
                 for b in l.ins.iter().chain(&l.outs) {
-                    f(&b.place);
+                    on_expr(&b.place);
                 }
-                walk_block(&l.body, f);
+                visit_stmts(&l.body.stmts, on_expr, on_loop);
             }
         }
     }

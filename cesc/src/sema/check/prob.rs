@@ -994,6 +994,7 @@ impl Checker<'_> {
         let ctx = self.func.as_mut().expect("in a function");
         let saved = (ctx.loops, std::mem::take(&mut ctx.switches));
         ctx.loops = 0;
+        let mutable_before: Vec<bool> = ctx.locals.iter().map(|l| l.mutable).collect();
         let body = body(self);
         let ctx = self.func.as_mut().expect("in a function");
         ctx.loops = saved.0;
@@ -1001,6 +1002,15 @@ impl Checker<'_> {
         let scope = self.prob_scopes.pop().expect("pushed");
         let body = body?;
         let private = self.private_locals(&body, &scope)?;
+        // Writes in the body go to the private copies: they do not make the outer variable `mut`.
+        let ctx = self.func.as_mut().expect("in a function");
+        for id in &private {
+            ctx.locals[id.0 as usize].mutable = mutable_before[id.0 as usize];
+        }
+        // The results are stored to the out-places when the loop ends.
+        for place in &outs {
+            self.mark_mutated(place, false);
+        }
         let is_in = |b: &Binding| ins.iter().any(|p| same_place(p, &b.place));
         let is_out = |b: &Binding| outs.iter().any(|p| same_place(p, &b.place));
         let in_bindings = bindings.iter().filter(|b| is_in(b)).cloned().collect();
@@ -1110,6 +1120,12 @@ impl Checker<'_> {
         walk_stmts(checked, &mut |e| {
             elementwise_reads(e, &mut reads);
             written_places(e, &mut writes);
+        });
+        // A nested statement lifted on its own stores its results when its loop ends.
+        walk_probloops(checked, &mut |l| {
+            for b in &l.outs {
+                push_unique(&mut writes, b.place.clone());
+            }
         });
         writes.retain(|w| w.ty.is_probabilistic());
         let mut ins = Vec::new();
