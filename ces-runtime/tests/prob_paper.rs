@@ -23,7 +23,10 @@ fn assert_floats(actual: &[(f64, f64)], expected: &[(f64, f64)]) {
 fn assert_compounds_close(actual: &Compound, expected: &Compound) {
     assert_eq!(actual.len(), expected.len());
     for ((p, m), (q, n)) in actual.iter().zip(expected.iter()) {
-        assert!(p.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-12), "{p:?} vs {q:?}");
+        assert!(
+            p.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-12),
+            "{p:?} vs {q:?}"
+        );
         assert!((m - n).abs() < 1e-12, "{m} vs {n} at {p:?}");
     }
 }
@@ -118,13 +121,20 @@ fn section_2_6_mixture_is_the_average() {
     assert!(pr.is_continuous());
     // Mixing regrids the components onto one grid: the mean moves by at most half a cell.
     let bound = pr.cell_width() / 2.0;
-    assert!((pr.mean() - average).abs() < bound, "{} vs {average}", pr.mean());
+    assert!(
+        (pr.mean() - average).abs() < bound,
+        "{} vs {average}",
+        pr.mean()
+    );
     let total: f64 = pr.support().iter().map(|(_, p)| p).sum();
     assert!((total - 1.0).abs() < 1e-12);
     // Exact items average exactly.
     let ints = [ProbInt::dirac(0), ProbInt::dirac(4)];
     let half = ProbInt::from_list(&[(0, 0.5), (1, 0.5)]).unwrap();
-    assert_dist(mixture(&half, &ints).unwrap().support(), &[(0, 0.5), (4, 0.5)]);
+    assert_dist(
+        mixture(&half, &ints).unwrap().support(),
+        &[(0, 0.5), (4, 0.5)],
+    );
     let beyond = ProbInt::from_list(&[(0, 0.5), (2, 0.5)]).unwrap();
     assert_eq!(
         mixture(&beyond, &ints),
@@ -153,7 +163,10 @@ fn prob_of_a_comparison_is_exact_for_uniform_densities() {
     for n in [1, 3, 7, 10, 100] {
         set_resolution(n).unwrap();
         let x: ProbFloat = ProbFloat::uniform(0.0, 1.0).unwrap();
-        assert!((x.prob(Cmp::Lt, 0.3).unwrap() - 0.3).abs() < 1e-12, "resolution {n}");
+        assert!(
+            (x.prob(Cmp::Lt, 0.3).unwrap() - 0.3).abs() < 1e-12,
+            "resolution {n}"
+        );
         assert!((x.prob(Cmp::Ge, 0.3).unwrap() - 0.7).abs() < 1e-12);
         assert_eq!(x.prob(Cmp::Eq, 0.3).unwrap(), 0.0);
         let y = ProbFloat::uniform(0.0, 1.0).unwrap();
@@ -171,10 +184,22 @@ fn prob_of_a_comparison_is_exact_for_uniform_densities() {
 #[test]
 fn constants_and_conversions() {
     set_resolution(10).unwrap();
-    assert_eq!(ProbFloat::<f64>::uniform(2.0, 2.0).unwrap().support(), &[(2.0, 1.0)]);
-    assert_eq!(ProbFloat::<f64>::normal(2.0, 0.0).unwrap().support(), &[(2.0, 1.0)]);
-    assert_eq!(ProbFloat::<f64>::uniform(1.0, 0.0), Err(Fault::EmptyInterval));
-    assert_eq!(ProbFloat::<f64>::normal(0.0, -1.0), Err(Fault::NegativeVariance));
+    assert_eq!(
+        ProbFloat::<f64>::uniform(2.0, 2.0).unwrap().support(),
+        &[(2.0, 1.0)]
+    );
+    assert_eq!(
+        ProbFloat::<f64>::normal(2.0, 0.0).unwrap().support(),
+        &[(2.0, 1.0)]
+    );
+    assert_eq!(
+        ProbFloat::<f64>::uniform(1.0, 0.0),
+        Err(Fault::EmptyInterval)
+    );
+    assert_eq!(
+        ProbFloat::<f64>::normal(0.0, -1.0),
+        Err(Fault::NegativeVariance)
+    );
     assert_eq!(ProbFloat::<f64>::try_dirac(f64::NAN), Err(Fault::NotFinite));
     let u = ProbFloat::<f64>::uniform(0.0, 10.0).unwrap();
     assert_eq!(u.len(), 10);
@@ -182,11 +207,18 @@ fn constants_and_conversions() {
     assert!((u.variance() - 100.0 / 12.0).abs() < 1e-9);
     assert!((u.median() - 5.0).abs() < 1e-12);
     assert_dist(
-        ProbFloat::<f64>::uniform(0.0, 2.0).unwrap().to_int().unwrap().support(),
+        ProbFloat::<f64>::uniform(0.0, 2.0)
+            .unwrap()
+            .to_int()
+            .unwrap()
+            .support(),
         &[(0, 0.5), (1, 0.5)],
     );
     set_resolution(3).unwrap();
-    let around_zero = ProbFloat::<f64>::uniform(-1.5, 1.5).unwrap().to_int().unwrap();
+    let around_zero = ProbFloat::<f64>::uniform(-1.5, 1.5)
+        .unwrap()
+        .to_int()
+        .unwrap();
     let third = 1.0 / 3.0;
     let sixth = third / 2.0;
     let s = around_zero.support();
@@ -199,19 +231,33 @@ fn constants_and_conversions() {
     assert!((n.mean()).abs() < 1e-12);
     assert_eq!(n.ml(), 0.0);
     assert!((n.support()[6].1 - 0.382_924_922_548_026).abs() < 1e-9);
-    assert_eq!(ProbInt::from_list(&[(0, 0.5), (1, 0.5)]).unwrap().median(), 0.0);
+    assert_eq!(
+        ProbInt::from_list(&[(0, 0.5), (1, 0.5)]).unwrap().median(),
+        0.0
+    );
     assert_eq!(ProbInt::from_list(&[(0, 0.5), (1, 0.5)]).unwrap().ml(), 0.0);
-    assert_eq!(ProbInt::from_list(&[(0, 0.25), (7, 0.75)]).unwrap().prob_true(), 0.75);
+    assert_eq!(
+        ProbInt::from_list(&[(0, 0.25), (7, 0.75)])
+            .unwrap()
+            .prob_true(),
+        0.75
+    );
 }
 
 #[test]
 fn faults() {
-    assert_eq!(ProbInt::from_list(&[(0, -0.1), (1, 1.0)]), Err(Fault::NegativeProbability));
+    assert_eq!(
+        ProbInt::from_list(&[(0, -0.1), (1, 1.0)]),
+        Err(Fault::NegativeProbability)
+    );
     assert_eq!(ProbInt::from_list(&[(0, 0.0)]), Err(Fault::ZeroTotal));
     assert_eq!(set_resolution(0), Err(Fault::Resolution(0)));
     let a: ProbInt = ProbInt::dirac(1);
     assert_eq!(a.bayes(&ProbInt::dirac(2)), Err(Fault::NoCommonSupport));
-    assert_eq!(a.map2(&ProbInt::dirac(0), i64::checked_div), Err(Fault::DivisionByZero));
+    assert_eq!(
+        a.map2(&ProbInt::dirac(0), i64::checked_div),
+        Err(Fault::DivisionByZero)
+    );
     let x = ProbFloat::uniform(0.0, 1.0).unwrap();
     assert_eq!(x.div(&ProbFloat::dirac(0.0)), Err(Fault::DivisionByZero));
     let far = ProbFloat::uniform(5.0, 6.0).unwrap();
@@ -256,7 +302,10 @@ fn display_uses_list_syntax() {
     let f = ProbFloat::from_list(&[(0.1, 1.0), (2.5, 3.0)]).unwrap();
     assert_eq!(f.to_string(), "{{0.1, 0.25}, {2.5, 0.75}}");
     let third = ProbFloat::from_list(&[(1.0, 1.0), (2.0, 1.0), (3.0, 1.0)]).unwrap();
-    assert_eq!(third.to_string(), "{{1, 0.333333}, {2, 0.333333}, {3, 0.333333}}");
+    assert_eq!(
+        third.to_string(),
+        "{{1, 0.333333}, {2, 0.333333}, {3, 0.333333}}"
+    );
     let c = Compound::independent(vec![
         Marginal::Int(ProbInt::from_list(&[(0, 0.5), (1, 0.5)]).unwrap()),
         Marginal::Float(ProbFloat::dirac(2.5)),
@@ -275,13 +324,17 @@ fn compounds() {
     assert!(c.is_continuous());
     assert!((c.mean(0) - 0.5).abs() < 1e-12);
     assert!((c.mean(1) - 1.5).abs() < 1e-12);
-    let Marginal::Int(b) = c.marginal(1) else { panic!("int marginal") };
+    let Marginal::Int(b) = c.marginal(1) else {
+        panic!("int marginal")
+    };
     assert_dist(b.support(), &[(0, 0.25), (1, 0.25), (2, 0.25), (3, 0.25)]);
     // x.b = 7: the other dimension keeps its distribution.
     let d = c.set_marginal(1, Marginal::Int(ProbInt::dirac(7))).unwrap();
     assert_eq!(d.len(), 10);
     assert!((d.mean(1) - 7.0).abs() < 1e-12);
-    let Marginal::Float(a) = d.marginal(0) else { panic!("float marginal") };
+    let Marginal::Float(a) = d.marginal(0) else {
+        panic!("float marginal")
+    };
     assert_eq!(a.len(), 10);
     // Evidence at exact points weights them by the density there.
     let evidence = Compound::dirac(&[Float, Int], &[0.25, 2.0]);
@@ -301,6 +354,10 @@ fn compounds() {
     let sharp = c.trunc(1.0).unwrap();
     assert_eq!(sharp.len(), 40);
     assert_compounds_close(&c.inverse().unwrap(), &c);
-    let mixed = mixture(&ProbInt::from_list(&[(0, 0.5), (1, 0.5)]).unwrap(), &[c.clone(), d]).unwrap();
+    let mixed = mixture(
+        &ProbInt::from_list(&[(0, 0.5), (1, 0.5)]).unwrap(),
+        &[c.clone(), d],
+    )
+    .unwrap();
     assert!((mixed.mean(1) - (1.5 + 7.0) / 2.0).abs() < 1e-12);
 }

@@ -8,7 +8,7 @@ use super::compound::{Compound, DimKind};
 use super::continuous::{Dense, ProbFloat};
 use super::discrete::ProbInt;
 use super::fault::Fault;
-use super::grid::Grid;
+use super::grid::{floor, round, Grid};
 use super::resolution::{atom_limit, cell_limit, resolution};
 use super::scalar::Scalar;
 
@@ -92,6 +92,19 @@ impl<S: Scalar> FloatAccum<S> {
 
     #[inline]
     pub fn add(&mut self, value: f64, weight: S) {
+        // The hot path, small enough to inline into the probloop body.
+        if let FloatState::Binned(bins) = &mut self.state {
+            if value.is_finite() && weight.is_finite() {
+                bins.add(value, weight);
+                return;
+            }
+        }
+        self.add_rest(value, weight);
+    }
+
+    /// Everything but a finite value added to bins.
+    #[inline(never)]
+    fn add_rest(&mut self, value: f64, weight: S) {
         if !value.is_finite() || !weight.is_finite() {
             // Reported by `finish`, so the loop body stays free of error paths.
             self.not_finite = true;
@@ -184,13 +197,20 @@ impl<S: Scalar> Bins<S> {
     fn add(&mut self, value: f64, weight: S) {
         loop {
             let t = (value - self.grid.origin) / self.grid.width;
-            let k = t.round();
-            let (lo, hi) = if (t - k).abs() <= ON_POINT {
-                (k as i64, k as i64)
+            // On a point if within ON_POINT of the nearest integer (the fraction is exact).
+            let below = floor(t);
+            let fraction = t - below;
+            let (lo, hi) = if fraction <= ON_POINT {
+                (below as i64, below as i64)
+            } else if 1.0 - fraction <= ON_POINT {
+                (below as i64 + 1, below as i64 + 1)
             } else {
-                (t.floor() as i64, t.floor() as i64 + 1)
+                (below as i64, below as i64 + 1)
             };
-            let (i, j) = (lo.wrapping_sub(self.first) as usize, hi.wrapping_sub(self.first) as usize);
+            let (i, j) = (
+                lo.wrapping_sub(self.first) as usize,
+                hi.wrapping_sub(self.first) as usize,
+            );
             if i >= self.masses.len() || j >= self.masses.len() {
                 self.grow(lo, hi);
                 continue;
@@ -199,7 +219,7 @@ impl<S: Scalar> Bins<S> {
                 self.masses[i] = self.masses[i].clone() + weight;
             } else {
                 self.on_grid = false;
-                let f = t - t.floor();
+                let f = fraction;
                 self.masses[i] = self.masses[i].clone() + weight.clone() * S::from_f64(1.0 - f);
                 self.masses[j] = self.masses[j].clone() + weight * S::from_f64(f);
             }
@@ -303,7 +323,7 @@ fn regular_grid(mut values: impl Iterator<Item = f64> + Clone) -> Option<Grid> {
     }
     let on_grid = values.all(|v| {
         let t = (v - lo) / step;
-        (t - t.round()).abs() <= ON_POINT
+        (t - round(t)).abs() <= ON_POINT
     });
     on_grid.then_some(Grid {
         origin: lo,
@@ -372,7 +392,11 @@ impl<S: Scalar> CompoundAccum<S> {
 
     /// Adds one joint value. Panics if `point` does not have one coordinate per dimension.
     pub fn add(&mut self, point: &[f64], weight: S) {
-        assert_eq!(point.len(), self.kinds.len(), "compound point of the wrong dimension");
+        assert_eq!(
+            point.len(),
+            self.kinds.len(),
+            "compound point of the wrong dimension"
+        );
         if !weight.is_finite() || point.iter().any(|x| !x.is_finite()) {
             self.not_finite = true;
             return;

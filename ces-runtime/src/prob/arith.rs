@@ -82,7 +82,12 @@ impl<S: Scalar> ProbFloat<S> {
         if scale < 0.0 {
             cells.reverse();
         }
-        let width = self.cell_width() * scale.abs();
+        // Atoms keep width 0 even where `scale` overflows (division by a subnormal).
+        let width = if self.is_continuous() {
+            self.cell_width() * scale.abs()
+        } else {
+            0.0
+        };
         if cells.iter().any(|(v, _)| !v.is_finite()) || !width.is_finite() {
             return Err(Fault::NotFinite);
         }
@@ -143,7 +148,10 @@ fn sample<S: Scalar>(
     let mut acc = FloatAccum::new();
     for (a, ma) in x.support() {
         for (b, mb) in y.support() {
-            acc.add(f(*a, *b).ok_or(Fault::DivisionByZero)?, ma.clone() * mb.clone());
+            acc.add(
+                f(*a, *b).ok_or(Fault::DivisionByZero)?,
+                ma.clone() * mb.clone(),
+            );
         }
     }
     acc.finish(x.is_continuous() || y.is_continuous())
@@ -165,8 +173,8 @@ fn shifted_mixture<S: Scalar>(x: &ProbFloat<S>, y: &ProbFloat<S>) -> Result<Prob
 /// result cell `m` receives `(c_{m-1} + c_m) / 2`.
 fn sum_of_densities<S: Scalar>(x: &ProbFloat<S>, y: &ProbFloat<S>) -> Result<ProbFloat<S>, Fault> {
     let width = x.cell_width().max(y.cell_width());
-    let a = x.rebinned(width);
-    let b = y.rebinned(width);
+    let a = x.rebinned(width)?;
+    let b = y.rebinned(width)?;
     let c = S::convolve(&a.masses, &b.masses);
     let origin = a.grid.centre(a.first) + b.grid.centre(b.first) - width / 2.0;
     let half = S::from_f64(0.5);

@@ -63,8 +63,14 @@ pub(crate) fn total<'a, S: Scalar>(masses: impl IntoIterator<Item = &'a S>) -> R
 pub(crate) fn normalise<T, S: Scalar>(list: &mut Vec<(T, S)>) -> Result<(), Fault> {
     list.retain(|(_, m)| m.value() > 0.0);
     let total = total(list.iter().map(|(_, m)| m))?;
+    let mut underflow = false;
     for (_, m) in list.iter_mut() {
         *m = m.clone() / total.clone();
+        underflow |= m.value() <= 0.0;
+    }
+    // A mass below 2⁻¹⁰⁷⁴ of the total underflows to 0: it is gone, so its value goes too.
+    if underflow {
+        list.retain(|(_, m)| m.value() > 0.0);
     }
     Ok(())
 }
@@ -85,7 +91,10 @@ pub(crate) fn from_user<V: Value, S: Scalar>(list: &[(V, S)]) -> Result<Vec<(V, 
 }
 
 /// `probtrunc`: drops entries whose mass is below `bound` times the largest, renormalises.
-pub(crate) fn trunc<T: Clone, S: Scalar>(list: &[(T, S)], bound: f64) -> Result<Vec<(T, S)>, Fault> {
+pub(crate) fn trunc<T: Clone, S: Scalar>(
+    list: &[(T, S)],
+    bound: f64,
+) -> Result<Vec<(T, S)>, Fault> {
     if !(0.0..=1.0).contains(&bound) {
         return Err(Fault::ProbabilityRange(bound));
     }

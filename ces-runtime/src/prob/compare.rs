@@ -32,26 +32,32 @@ pub(crate) fn outcome<S: Scalar>(cmp: Cmp, less: S, greater: S, equal: S) -> Pro
 /// `P(X < Y)` for independent `X` uniform on `[x, x + wx]` and `Y` uniform on `[y, y + wy]`
 /// (a width of 0 is a point): exact, so comparisons of piecewise-constant densities are exact.
 pub(crate) fn less_of_cells(x: f64, wx: f64, y: f64, wy: f64) -> f64 {
-    if wy == 0.0 {
-        return if wx == 0.0 {
-            f64::from(x < y)
-        } else {
-            ((y - x) / wx).clamp(0.0, 1.0)
-        };
+    if wx == 0.0 && wy == 0.0 {
+        return f64::from(x < y);
     }
-    // G(t) = ∫_{-∞}^{t} P(X < s) ds, so P(X < Y) = (G(y + wy) - G(y)) / wy.
-    let g = |t: f64| {
-        if wx == 0.0 {
-            (t - x).max(0.0)
-        } else if t <= x {
+    // Disjoint cells are decided by their offset alone (±∞ for far-apart huge values), so that
+    // huge coordinates never cancel; overlapping ones involve only quantities of the widths' size.
+    let d = y - x;
+    if d >= wx {
+        return 1.0;
+    }
+    if d + wy <= 0.0 {
+        return 0.0;
+    }
+    if wy == 0.0 {
+        return (d / wx).clamp(0.0, 1.0);
+    }
+    // G(s) = ∫_{-∞}^{s} P(X - x < t) dt, so P(X < Y) = (G(d + wy) - G(d)) / wy.
+    let g = |s: f64| {
+        if s <= 0.0 {
             0.0
-        } else if t < x + wx {
-            (t - x) * (t - x) / (2.0 * wx)
+        } else if s < wx {
+            s * s / (2.0 * wx)
         } else {
-            wx / 2.0 + (t - x - wx)
+            wx / 2.0 + (s - wx)
         }
     };
-    ((g(y + wy) - g(y)) / wy).clamp(0.0, 1.0)
+    ((g(d + wy) - g(d)) / wy).clamp(0.0, 1.0)
 }
 
 #[cfg(test)]
@@ -69,5 +75,9 @@ mod tests {
         // Disjoint cells.
         assert_eq!(less_of_cells(0.0, 1.0, 2.0, 1.0), 1.0);
         assert_eq!(less_of_cells(2.0, 1.0, 0.0, 1.0), 0.0);
+        // Huge coordinates far apart do not cancel.
+        assert_eq!(less_of_cells(0.0, 0.0, f64::MAX, 33.0), 1.0);
+        assert_eq!(less_of_cells(f64::MAX, 33.0, 0.0, 0.0), 0.0);
+        assert_eq!(less_of_cells(-f64::MAX, 1.0, f64::MAX, 1.0), 1.0);
     }
 }

@@ -100,11 +100,17 @@ fn add_to<S: Scalar>(cells: &mut HashMap<Key, S>, key: &[i64], m: S) {
 }
 
 /// A marginal as the keys and masses of one dimension, with its grid (`None`: exact).
-fn axis_of<S: Scalar>(marginal: &Marginal<S>) -> (Option<Grid>, Vec<(i64, S)>) {
+/// One dimension of a compound being built: its grid (none if exact) and its keyed masses.
+type Axis<S> = (Option<Grid>, Vec<(i64, S)>);
+
+fn axis_of<S: Scalar>(marginal: &Marginal<S>) -> Axis<S> {
     let (grid, support): (Option<Grid>, Vec<(f64, S)>) = match marginal {
         Marginal::Int(p) => (
             None,
-            p.support().iter().map(|(v, m)| (*v as f64, m.clone())).collect(),
+            p.support()
+                .iter()
+                .map(|(v, m)| (*v as f64, m.clone()))
+                .collect(),
         ),
         Marginal::Float(p) => (p.is_continuous().then(|| p.grid()), p.support().to_vec()),
     };
@@ -149,7 +155,7 @@ impl<S: Scalar> Compound<S> {
                 Marginal::Float(_) => DimKind::Float,
             })
             .collect();
-        let mut axes: Vec<(Option<Grid>, Vec<(i64, S)>)> = marginals.iter().map(axis_of).collect();
+        let mut axes: Vec<Axis<S>> = marginals.iter().map(axis_of).collect();
         while axes.iter().map(|(_, e)| e.len() as f64).product::<f64>() > COMPOUND_BUDGET as f64 {
             let widest = axes
                 .iter_mut()
@@ -204,7 +210,9 @@ impl<S: Scalar> Compound<S> {
                 list.clear();
                 match &grids[d] {
                     None => list.push((key_of(&None, point[d]), 1.0)),
-                    Some(g) => list.extend(g.deposit(point[d]).into_iter().filter(|(_, f)| *f > 0.0)),
+                    Some(g) => {
+                        list.extend(g.deposit(point[d]).into_iter().filter(|(_, f)| *f > 0.0))
+                    }
                 }
             }
             for_each_combination(&lists, &mut |choice: &[(i64, f64)]| {
@@ -250,7 +258,10 @@ impl<S: Scalar> Compound<S> {
                 (point, m / total.clone())
             })
             .collect();
-        if entries.iter().any(|(p, _)| p.iter().any(|x| !x.is_finite())) {
+        if entries
+            .iter()
+            .any(|(p, _)| p.iter().any(|x| !x.is_finite()))
+        {
             return Err(Fault::NotFinite);
         }
         entries.sort_by(|a, b| lexicographic(&a.0, &b.0));
@@ -318,9 +329,8 @@ impl<S: Scalar> Compound<S> {
     }
 
     pub fn mean(&self, d: usize) -> S {
-        self.iter().fold(S::zero(), |acc, (p, m)| {
-            acc + m.clone() * S::from_f64(p[d])
-        })
+        self.iter()
+            .fold(S::zero(), |acc, (p, m)| acc + m.clone() * S::from_f64(p[d]))
     }
 
     /// `x.field`: the distribution of dimension `d`, summed over the others.
@@ -337,8 +347,16 @@ impl<S: Scalar> Compound<S> {
             }
             (DimKind::Float, Some(grid)) => {
                 let keys: Vec<(i64, S)> = column().map(|(x, m)| (grid.index(x), m)).collect();
-                let first = keys.iter().map(|(k, _)| *k).min().expect("compounds are not empty");
-                let last = keys.iter().map(|(k, _)| *k).max().expect("compounds are not empty");
+                let first = keys
+                    .iter()
+                    .map(|(k, _)| *k)
+                    .min()
+                    .expect("compounds are not empty");
+                let last = keys
+                    .iter()
+                    .map(|(k, _)| *k)
+                    .max()
+                    .expect("compounds are not empty");
                 let mut dense = Dense::zeros(grid, first, last);
                 for (k, m) in keys {
                     dense.add(k, m);
@@ -425,7 +443,9 @@ impl<S: Scalar> Compound<S> {
         if self.kinds != other.kinds {
             return Err(Fault::DimensionMismatch);
         }
-        let exact_in = |a: &Self, b: &Self| (0..a.dims()).any(|d| a.grids[d].is_none() && b.grids[d].is_some());
+        let exact_in = |a: &Self, b: &Self| {
+            (0..a.dims()).any(|d| a.grids[d].is_none() && b.grids[d].is_some())
+        };
         let (p, q) = match (exact_in(self, other), exact_in(other, self)) {
             (true, true) => return Err(Fault::MixedCompoundGrids),
             (false, true) => (other, self),
@@ -441,9 +461,8 @@ impl<S: Scalar> Compound<S> {
         let mut keyed = HashMap::new();
         q.spread_into(&common, &S::one(), &mut keyed);
         // p's exact dimensions stay exact in the result, whatever q is there.
-        let result_grids: Vec<Option<Grid>> = (0..p.dims())
-            .map(|d| p.grids[d].and(common[d]))
-            .collect();
+        let result_grids: Vec<Option<Grid>> =
+            (0..p.dims()).map(|d| p.grids[d].and(common[d])).collect();
         let mut cells = HashMap::new();
         let mut lists: Vec<Vec<(i64, i64, f64)>> = vec![Vec::new(); p.dims()];
         let mut parts = Vec::new();
@@ -518,7 +537,9 @@ impl<S: Scalar> Compound<S> {
         if self.is_continuous() {
             let mut box_cells = 1.0;
             for d in 0..self.dims() {
-                let keys: Vec<i64> = (0..self.len()).map(|i| key_of(&self.grids[d], self.cell(i).0[d])).collect();
+                let keys: Vec<i64> = (0..self.len())
+                    .map(|i| key_of(&self.grids[d], self.cell(i).0[d]))
+                    .collect();
                 box_cells *= match self.grids[d] {
                     None => keys.iter().collect::<HashSet<_>>().len() as f64,
                     Some(_) => {
@@ -547,6 +568,11 @@ fn lexicographic(a: &[f64], b: &[f64]) -> Ordering {
 /// Merges pairs of adjacent cells of a continuous axis (sorted keys).
 fn coarsen_axis<S: Scalar>(axis: &(Option<Grid>, Vec<(i64, S)>)) -> (Option<Grid>, Vec<(i64, S)>) {
     let (grid, entries) = axis;
-    let merged = atoms::merge(entries.iter().map(|(k, m)| (k.div_euclid(2), m.clone())).collect());
+    let merged = atoms::merge(
+        entries
+            .iter()
+            .map(|(k, m)| (k.div_euclid(2), m.clone()))
+            .collect(),
+    );
     (grid.map(|g| g.coarsen(2)), merged)
 }

@@ -5,7 +5,7 @@ use super::atoms::{self, CDF_SLACK};
 use super::compare::{self, less_of_cells, Cmp};
 use super::discrete::{to_int, ProbInt};
 use super::fault::{Fault, MAX_VALUES};
-use super::grid::Grid;
+use super::grid::{round, Grid, SNAP};
 use super::resolution::{atom_limit, cell_limit, resolution};
 use super::scalar::{clamp_nonneg, sum, Scalar};
 use super::shapes::{normal_deviation, normal_mass, NORMAL_CUTOFF};
@@ -13,6 +13,10 @@ use super::shapes::{normal_deviation, normal_mass, NORMAL_CUTOFF};
 /// The widest dense intermediate (in cells) an operation allocates; wider ranges are merged
 /// into coarser cells first.
 pub(crate) const MAX_SPAN: i64 = 1 << 22;
+
+/// The narrowest cell, relative to the magnitude of its centre, that a density keeps: cells this
+/// many ulps wide have distinct centres whose grid index survives round-off.
+const RESOLVABLE: f64 = 16.0 * f64::EPSILON;
 
 /// A distribution over `f64`, in one of two forms:
 /// - exact atoms (`cell_width() == 0`): at most `atom_limit()` values with their masses;
@@ -47,6 +51,29 @@ impl<S: Scalar> Dense<S> {
     pub fn add(&mut self, k: i64, m: S) {
         let slot = &mut self.masses[(k - self.first) as usize];
         *slot = slot.clone() + m;
+    }
+
+    /// The largest magnitude of a centre of these cells.
+    fn magnitude(&self) -> f64 {
+        let last = self.first + self.masses.len() as i64 - 1;
+        self.grid
+            .centre(self.first)
+            .abs()
+            .max(self.grid.centre(last).abs())
+    }
+
+    /// All cells merged into one covering them.
+    fn merged(self) -> Self {
+        let last = self.first + self.masses.len() as i64 - 1;
+        let grid = Grid {
+            origin: (self.grid.centre(self.first) + self.grid.centre(last)) / 2.0,
+            width: self.grid.width * self.masses.len() as f64,
+        };
+        let mut out = Dense::zeros(grid, 0, 0);
+        for m in self.masses {
+            out.add(0, m);
+        }
+        out
     }
 
     /// Cells `j·factor .. (j+1)·factor` merged into cell `j` of the coarser grid.
@@ -115,6 +142,31 @@ impl<S: Scalar> ProbFloat<S> {
         })
     }
 
+    /// A density of `masses.len()` equal cells covering `[lo, hi]`, cell `k` getting `masses[k]`
+    /// (normalised; empty cells dropped). Function approximators with a `probfloat` output
+    /// build their distribution this way (paper eq. 30).
+    pub fn from_grid(lo: f64, hi: f64, masses: Vec<S>) -> Result<Self, Fault> {
+        if !lo.is_finite() || !hi.is_finite() || masses.iter().any(|m| !m.is_finite()) {
+            return Err(Fault::NotFinite);
+        }
+        if lo >= hi {
+            return Err(Fault::EmptyInterval);
+        }
+        if masses.iter().any(|m| m.value() < 0.0) {
+            return Err(Fault::NegativeProbability);
+        }
+        let width = (hi - lo) / masses.len() as f64;
+        let grid = Grid {
+            origin: lo + width / 2.0,
+            width,
+        };
+        Self::from_dense(Dense {
+            grid,
+            first: 0,
+            masses,
+        })
+    }
+
     /// `NORMAL1D(mean, variance)`: `resolution()` cells over mean ± 6σ, each with its exact
     /// normal mass, renormalised. Variance 0 is a Dirac.
     pub fn normal(mean: f64, variance: f64) -> Result<Self, Fault> {
@@ -165,16 +217,36 @@ impl<S: Scalar> ProbFloat<S> {
     /// The density of some cell masses: round-off negatives clamped, empty cells dropped,
     /// normalised, and adjacent cells merged while more than `cell_limit()` hold mass.
     pub(crate) fn from_dense(dense: Dense<S>) -> Result<Self, Fault> {
-        let mut dense = Dense {
-            masses: dense.masses.into_iter().map(clamp_nonneg).collect(),
-            ..dense
-        };
+        let mut dense = dense;
+        for m in dense.masses.iter_mut() {
+            if m.value() < 0.0 {
+                *m = clamp_nonneg(m.clone());
+            }
+        }
         loop {
             let occupied = dense.masses.iter().filter(|m| m.value() > 0.0).count();
-            if occupied <= cell_limit() {
+            // Cells narrower than a few ulps of their position would collapse onto equal
+            // centres (NORMAL1D(8, 1e-300), or U(0, 1) shifted by 1e15): they are merged until
+            // the grid is resolvable in doubles.
+            let needed = (RESOLVABLE * dense.magnitude() / dense.grid.width).ceil();
+            // (A NaN `needed` is unresolvable too.)
+            let resolvable = needed <= 1.0;
+            let unresolvable = occupied > 1 && !resolvable;
+            if occupied <= cell_limit() && !unresolvable {
                 break;
             }
-            dense = dense.coarsen(occupied.div_ceil(cell_limit()).max(2) as i64);
+            let mut factor = occupied.div_ceil(cell_limit()).max(2) as i64;
+            if unresolvable {
+                // Coarsening by a factor ≥ 2 shrinks a span of ≥ 3 cells; otherwise all cells
+                // become one.
+                let shrinks = needed < dense.masses.len() as f64 / 2.0;
+                if !shrinks {
+                    dense = dense.merged();
+                    break;
+                }
+                factor = factor.max(needed as i64);
+            }
+            dense = dense.coarsen(factor);
         }
         let Dense {
             grid,
@@ -184,16 +256,24 @@ impl<S: Scalar> ProbFloat<S> {
         let mut cells: Vec<(f64, S)> = masses
             .into_iter()
             .enumerate()
+            .filter(|(_, m)| m.value() > 0.0)
             .map(|(i, m)| (grid.centre(first + i as i64), m))
             .collect();
         atoms::normalise(&mut cells)?;
-        if cells.iter().any(|(c, _)| !c.is_finite()) || !grid.width.is_finite() {
+        if !grid.width.is_finite() {
             return Err(Fault::NotFinite);
         }
-        Ok(ProbFloat {
+        let density = ProbFloat {
             cells,
             width: grid.width,
-        })
+        };
+        // Every operation works with the cell edges (`range`): they must be finite too. Centres
+        // grow with the index, so finite outer edges make every centre finite.
+        let (lo, hi) = density.range();
+        if !lo.is_finite() || !hi.is_finite() {
+            return Err(Fault::NotFinite);
+        }
+        Ok(density)
     }
 
     /// The `(value, probability)` pairs, ascending: atoms, or cell centres with cell masses.
@@ -237,6 +317,14 @@ impl<S: Scalar> ProbFloat<S> {
     pub(crate) fn to_dense(&self) -> Dense<S> {
         let grid = self.grid();
         let last = grid.index(self.cells[self.cells.len() - 1].0);
+        if last + 1 == self.cells.len() as i64 {
+            // No gaps: cell i is grid cell i.
+            return Dense {
+                grid,
+                first: 0,
+                masses: self.cells.iter().map(|(_, m)| m.clone()).collect(),
+            };
+        }
         let mut dense = Dense::zeros(grid, 0, last);
         for (c, m) in &self.cells {
             dense.add(grid.index(*c), m.clone());
@@ -250,12 +338,42 @@ impl<S: Scalar> ProbFloat<S> {
     pub(crate) fn spread_onto(&self, weight: &S, dense: &mut Dense<S>) {
         let mut parts = Vec::new();
         let cells = dense.first..dense.first + dense.masses.len() as i64;
+        if self.on_cells_of(&dense.grid) {
+            // Each cell is one of the target's: what `Grid::spread` would find, at a fraction
+            // of the cost (and without gaps, without computing each cell's index).
+            let first = dense.grid.index(self.cells[0].0);
+            let last = dense.grid.index(self.cells[self.cells.len() - 1].0);
+            let gapless = last - first + 1 == self.cells.len() as i64;
+            for (i, (c, m)) in self.cells.iter().enumerate() {
+                let k = if gapless {
+                    first + i as i64
+                } else {
+                    dense.grid.index(*c)
+                };
+                if cells.contains(&k) {
+                    dense.add(k, weight.clone() * m.clone());
+                }
+            }
+            return;
+        }
         for (c, m) in &self.cells {
-            dense.grid.spread(*c, self.width, &mut parts);
+            dense
+                .grid
+                .spread_within(*c, self.width, cells.clone(), &mut parts);
             for &(k, f) in parts.iter().filter(|(k, _)| cells.contains(k)) {
                 dense.add(k, weight.clone() * m.clone() * S::from_f64(f));
             }
         }
+    }
+
+    /// Whether this is a density whose cells are cells of `grid` (equal width, centres on its
+    /// centres up to the snapping tolerance of [`Grid::spread`]).
+    fn on_cells_of(&self, grid: &Grid) -> bool {
+        if self.width != grid.width {
+            return false;
+        }
+        let t = (self.cells[0].0 - grid.origin) / grid.width;
+        (t - round(t)).abs() <= SNAP
     }
 
     /// Lowest and highest point carrying mass (cell edges for a density).
@@ -269,18 +387,23 @@ impl<S: Scalar> ProbFloat<S> {
 
     /// This density's masses on a grid of cells of `width` (≥ its own) starting at its own
     /// lowest edge: its own cells when the widths agree, else an exact rebinning.
-    pub(crate) fn rebinned(&self, width: f64) -> Dense<S> {
+    pub(crate) fn rebinned(&self, width: f64) -> Result<Dense<S>, Fault> {
         if (width - self.width).abs() <= 1e-12 * width {
-            return self.to_dense();
+            return Ok(self.to_dense());
         }
         let (lo, hi) = self.range();
         let grid = Grid {
             origin: lo + width / 2.0,
             width,
         };
-        let mut dense = Dense::zeros(grid, 0, grid.index(hi - width / 2.0) + 1);
+        // Near ±f64::MAX a centre can overflow even though the range is finite.
+        let span = ((hi - lo) / width).ceil();
+        if !grid.origin.is_finite() || !span.is_finite() {
+            return Err(Fault::NotFinite);
+        }
+        let mut dense = Dense::zeros(grid, 0, span as i64);
         self.spread_onto(&S::one(), &mut dense);
-        dense
+        Ok(dense)
     }
 
     pub fn mean(&self) -> S {
@@ -346,7 +469,11 @@ impl<S: Scalar> ProbFloat<S> {
             origin: 0.5,
             width: 1.0,
         };
-        let mut dense = Dense::zeros(unit, to_int(lo.floor())? - 1, to_int(hi.ceil())? + 1);
+        let mut dense = Dense::zeros(
+            unit,
+            to_int(lo.floor())?.saturating_sub(1),
+            to_int(hi.ceil())? + 1,
+        );
         self.spread_onto(&S::one(), &mut dense);
         let ints = dense
             .masses
@@ -403,8 +530,10 @@ impl<S: Scalar> ProbFloat<S> {
                 };
                 let fine = fine.to_dense();
                 let (lo, hi) = coarse.range();
-                let first = fine.first.max(fine.grid.index(lo) - 1);
-                let last = (fine.first + fine.masses.len() as i64 - 1).min(fine.grid.index(hi) + 1);
+                // Indices of a far-away range saturate; saturating steps keep them in range.
+                let first = fine.first.max(fine.grid.index(lo).saturating_sub(1));
+                let last = (fine.first + fine.masses.len() as i64 - 1)
+                    .min(fine.grid.index(hi).saturating_add(1));
                 if first > last {
                     return Err(Fault::NoCommonSupport);
                 }

@@ -27,7 +27,12 @@ pub(crate) fn convolve_f64(a: &[f64], b: &[f64]) -> Vec<f64> {
     });
     // One complex transform of a + i·b carries both real spectra.
     let mut z: Vec<Complex<f64>> = (0..size)
-        .map(|k| Complex::new(a.get(k).copied().unwrap_or(0.0), b.get(k).copied().unwrap_or(0.0)))
+        .map(|k| {
+            Complex::new(
+                a.get(k).copied().unwrap_or(0.0),
+                b.get(k).copied().unwrap_or(0.0),
+            )
+        })
         .collect();
     forward.process(&mut z);
     let mut product = vec![Complex::new(0.0, 0.0); size];
@@ -66,8 +71,12 @@ mod tests {
 
     #[test]
     fn fft_matches_direct_and_has_no_negatives() {
-        let a: Vec<f64> = (0..300).map(|i| ((i * 7919) % 101) as f64 / 101.0).collect();
-        let b: Vec<f64> = (0..200).map(|i| (-((i as f64 - 100.0) / 20.0).powi(2)).exp()).collect();
+        let a: Vec<f64> = (0..300)
+            .map(|i| ((i * 7919) % 101) as f64 / 101.0)
+            .collect();
+        let b: Vec<f64> = (0..200)
+            .map(|i| (-((i as f64 - 100.0) / 20.0).powi(2)).exp())
+            .collect();
         let fast = convolve_f64(&a, &b);
         let slow = direct_convolve(&a, &b);
         assert_eq!(fast.len(), slow.len());

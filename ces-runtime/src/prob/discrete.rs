@@ -111,7 +111,10 @@ impl<S: Scalar> ProbInt<S> {
         let mut out = AtomBuffer::new();
         for (a, ma) in &self.atoms {
             for (b, mb) in &other.atoms {
-                out.push(f(*a, *b).ok_or(Fault::DivisionByZero)?, ma.clone() * mb.clone());
+                out.push(
+                    f(*a, *b).ok_or(Fault::DivisionByZero)?,
+                    ma.clone() * mb.clone(),
+                );
             }
         }
         Self::from_weights(out.into_merged())
@@ -175,8 +178,13 @@ impl<S: Scalar> ProbInt<S> {
 
     /// `(probfloat) x`: exact atoms while there are at most `atom_limit()` values.
     pub fn to_float(&self) -> ProbFloat<S> {
-        ProbFloat::from_atoms(self.atoms.iter().map(|(v, m)| (*v as f64, m.clone())).collect())
-            .expect("a normalised distribution stays normalised as floats")
+        ProbFloat::from_atoms(
+            self.atoms
+                .iter()
+                .map(|(v, m)| (*v as f64, m.clone()))
+                .collect(),
+        )
+        .expect("a normalised distribution stays normalised as floats")
     }
 }
 

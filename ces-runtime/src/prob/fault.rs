@@ -92,14 +92,14 @@ impl fmt::Display for Fault {
 impl std::error::Error for Fault {}
 
 /// Turns a faulting result into a diagnostic at the CES source line, the way generated code
-/// handles every probabilistic operation.
+/// handles every probabilistic operation (and every learning one: any error that displays).
 pub trait OrFault<T> {
     /// The value, or — on a fault — `{file}:{line}: runtime error: {fault}` on stderr and exit
     /// status [`FAULT_STATUS`] (stdout is flushed first, as C's `exit` does).
     fn or_fault(self, file: &str, line: u32) -> T;
 }
 
-impl<T> OrFault<T> for Result<T, Fault> {
+impl<T, E: fmt::Display> OrFault<T> for Result<T, E> {
     fn or_fault(self, file: &str, line: u32) -> T {
         match self {
             Ok(value) => value,
@@ -111,7 +111,7 @@ impl<T> OrFault<T> for Result<T, Fault> {
 /// Reports a fault and ends the process. The only exit of this module: an embedding that wants
 /// a panic instead changes this function alone.
 #[cold]
-pub fn fail(file: &str, line: u32, fault: Fault) -> ! {
+pub fn fail(file: &str, line: u32, fault: impl fmt::Display) -> ! {
     eprintln!("{file}:{line}: runtime error: {fault}");
     crate::libc::exit(FAULT_STATUS)
 }

@@ -1,8 +1,10 @@
 //! Regular grids of equal cells: the geometry shared by densities, compounds and accumulators.
 
+use core::ops::Range;
+
 /// Positions within this many cell widths of a cell edge or centre count as on it, so that
 /// round-off in grid arithmetic does not leak mass into neighbouring cells.
-const SNAP: f64 = 1e-9;
+pub(crate) const SNAP: f64 = 1e-9;
 
 /// Cell `k` has centre `origin + k·width` and covers `[centre - width/2, centre + width/2)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,7 +20,7 @@ impl Grid {
 
     /// The index of the cell centred at `c` (a centre of this grid up to round-off).
     pub fn index(&self, c: f64) -> i64 {
-        ((c - self.origin) / self.width).round() as i64
+        round((c - self.origin) / self.width) as i64
     }
 
     /// Position in cell units, so that cell `k` covers `[k, k + 1)`.
@@ -30,19 +32,28 @@ impl Grid {
     /// the fraction of the source's (uniform) mass it receives: exact rebinning. An atom (`w` 0)
     /// lands in the cell containing it, or half in each neighbour when it lies on an edge.
     pub fn spread(&self, c: f64, w: f64, out: &mut Vec<(i64, f64)>) {
+        self.spread_within(c, w, i64::MIN..i64::MAX, out);
+    }
+
+    /// [`Grid::spread`] restricted to the cells `within` (the others are not listed), so a
+    /// source cell far wider than this grid's costs only the cells asked for. Indices beyond
+    /// the `i64` range saturate.
+    pub fn spread_within(&self, c: f64, w: f64, within: Range<i64>, out: &mut Vec<(i64, f64)>) {
         out.clear();
         let a = self.units(c - w / 2.0);
         if w == 0.0 {
-            let k = a.floor() as i64;
-            if a == a.floor() {
-                out.extend([(k - 1, 0.5), (k, 0.5)]);
+            let k = floor(a);
+            if a == k {
+                out.extend([((k - 1.0) as i64, 0.5), (k as i64, 0.5)]);
             } else {
-                out.push((k, 1.0));
+                out.push((k as i64, 1.0));
             }
             return;
         }
         let b = self.units(c + w / 2.0);
-        for k in a.floor() as i64..b.ceil() as i64 {
+        let first = floor(a).max(within.start as f64) as i64;
+        let end = ceil(b).min(within.end as f64) as i64;
+        for k in first..end {
             let overlap = b.min((k + 1) as f64) - a.max(k as f64);
             if overlap > 0.0 {
                 out.push((k, overlap / (b - a)));
@@ -54,7 +65,7 @@ impl Grid {
     /// the mean exact, and a point on a centre goes to that cell alone (second weight 0).
     pub fn deposit(&self, x: f64) -> [(i64, f64); 2] {
         let t = snap((x - self.origin) / self.width);
-        let k = t.floor();
+        let k = floor(t);
         let f = t - k;
         [(k as i64, 1.0 - f), (k as i64 + 1, f)]
     }
@@ -68,8 +79,61 @@ impl Grid {
     }
 }
 
+/// Doubles of at least this magnitude are integers.
+const INTEGRAL: f64 = 4_503_599_627_370_496.0; // 2^52
+
+// `f64::round`, `floor` and `ceil` compile to calls into libm on x86-64 without SSE4.1; grid
+// arithmetic runs them once or twice per cell or per probloop iteration. These give the same
+// values (up to the sign of a zero) through the truncating conversion, an instruction.
+
+/// `x.round()`: halves away from zero.
+#[inline]
+pub(crate) fn round(x: f64) -> f64 {
+    if x.abs() >= INTEGRAL || x.is_nan() {
+        return x;
+    }
+    let t = x as i64 as f64;
+    // Exact: the fraction of a double below 2^52.
+    let fraction = x - t;
+    if fraction >= 0.5 {
+        t + 1.0
+    } else if fraction <= -0.5 {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
+/// `x.floor()`.
+#[inline]
+pub(crate) fn floor(x: f64) -> f64 {
+    if x.abs() >= INTEGRAL || x.is_nan() {
+        return x;
+    }
+    let t = x as i64 as f64;
+    if t > x {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
+/// `x.ceil()`.
+#[inline]
+pub(crate) fn ceil(x: f64) -> f64 {
+    if x.abs() >= INTEGRAL || x.is_nan() {
+        return x;
+    }
+    let t = x as i64 as f64;
+    if t < x {
+        t + 1.0
+    } else {
+        t
+    }
+}
+
 fn snap(t: f64) -> f64 {
-    let r = t.round();
+    let r = round(t);
     if (t - r).abs() <= SNAP {
         r
     } else {
@@ -82,8 +146,50 @@ mod tests {
     use super::*;
 
     #[test]
+    fn fast_rounding_matches_std() {
+        let specials = [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            -2.5,
+            0.49999999999999994,
+            -0.49999999999999994,
+            1e-300,
+            -1e-300,
+            4503599627370495.5,
+            -4503599627370495.5,
+            4503599627370497.0,
+            1e300,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            9.2e18,
+            -9.3e18,
+        ];
+        let mut x = 0.123_f64;
+        let values = specials.into_iter().chain((0..2000).map(|i| {
+            x = (x * 7919.0 + 0.271).fract();
+            (x - 0.5) * 10f64.powi(i % 20 - 4)
+        }));
+        for v in values {
+            assert_eq!(round(v), v.round(), "round({v})");
+            assert_eq!(floor(v), v.floor(), "floor({v})");
+            assert_eq!(ceil(v), v.ceil(), "ceil({v})");
+        }
+        assert!(round(f64::NAN).is_nan() && floor(f64::NAN).is_nan() && ceil(f64::NAN).is_nan());
+    }
+
+    #[test]
     fn spread_splits_by_overlap_and_snaps_aligned_edges() {
-        let fine = Grid { origin: 0.05, width: 0.1 };
+        let fine = Grid {
+            origin: 0.05,
+            width: 0.1,
+        };
         let coarse = fine.coarsen(2);
         let mut out = Vec::new();
         coarse.spread(fine.centre(3), 0.1, &mut out);

@@ -4,6 +4,7 @@ use super::compound::Compound;
 use super::continuous::{Dense, ProbFloat, MAX_SPAN};
 use super::discrete::ProbInt;
 use super::fault::Fault;
+use super::grid::Grid;
 use super::scalar::Scalar;
 
 /// Distributions that can be averaged with weights.
@@ -57,7 +58,9 @@ impl<S: Scalar> Mixable<S> for Compound<S> {
 /// A mixture of `probfloat`s. Atoms alone stay atoms (up to `atom_limit()`); with any density
 /// the result is a density on the grid of the finest one, every component spread onto it
 /// exactly (atoms into the cell containing them).
-pub(crate) fn mix_floats<S: Scalar>(weighted: &[(S, &ProbFloat<S>)]) -> Result<ProbFloat<S>, Fault> {
+pub(crate) fn mix_floats<S: Scalar>(
+    weighted: &[(S, &ProbFloat<S>)],
+) -> Result<ProbFloat<S>, Fault> {
     let finest = weighted
         .iter()
         .map(|(_, d)| *d)
@@ -83,7 +86,18 @@ pub(crate) fn mix_floats<S: Scalar>(weighted: &[(S, &ProbFloat<S>)]) -> Result<P
         return Err(Fault::NotFinite);
     }
     if span > MAX_SPAN as f64 {
-        grid = grid.coarsen((span / MAX_SPAN as f64).ceil() as i64);
+        let factor = (span / MAX_SPAN as f64).ceil();
+        grid = if factor < (1u64 << 52) as f64 {
+            grid.coarsen(factor as i64)
+        } else {
+            // Beyond 2⁵² (the factor would saturate as an integer) alignment with the finest
+            // grid means nothing: a fresh grid over the whole range.
+            let width = (hi - lo) / MAX_SPAN as f64;
+            Grid {
+                origin: lo + width / 2.0,
+                width,
+            }
+        };
     }
     let mut dense = Dense::zeros(grid, grid.index(lo) - 1, grid.index(hi) + 1);
     for (w, d) in weighted {

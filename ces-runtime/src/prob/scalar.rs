@@ -70,9 +70,7 @@ pub fn direct_convolve<S: Scalar>(a: &[S], b: &[S]) -> Vec<S> {
 
 /// Sum of masses (`S` has no `Sum` impl so that a dual type needs nothing beyond the trait).
 pub(crate) fn sum<'a, S: Scalar>(masses: impl IntoIterator<Item = &'a S>) -> S {
-    masses
-        .into_iter()
-        .fold(S::zero(), |acc, m| acc + m.clone())
+    masses.into_iter().fold(S::zero(), |acc, m| acc + m.clone())
 }
 
 /// Round-off can push a mass computed as a difference slightly below zero.
