@@ -4,15 +4,21 @@
 //! [`run_main_with_args`] are the process entry points the generated `fn main` delegates to,
 //! so that stdout is flushed and the C exit status is honoured.
 
+pub mod learn;
 pub mod libc;
+pub mod options;
 pub mod prob;
+pub mod robot;
 
 use core::ptr;
 
 /// Runs C's `int main(void)`, flushes stdout and exits with its status. A panic (e.g. an
 /// out-of-bounds access) still flushes what the program printed before it, then exits with
-/// Rust's panic status 101.
+/// Rust's panic status 101. The runtime's own options are taken off the command line first
+/// (see [`options`]).
 pub fn run_main(main: fn() -> i32) -> ! {
+    let options = options::parse(std::env::args_os().skip(1)).unwrap_or_else(options::usage);
+    options.apply_before();
     finish(std::panic::catch_unwind(main))
 }
 
@@ -20,7 +26,12 @@ pub fn run_main(main: fn() -> i32) -> ! {
 /// strings (`argv[argc]` is null), then behaves like [`run_main`]. The strings are leaked:
 /// like C's they live for the whole program.
 pub fn run_main_with_args(main: fn(i32, *mut *mut i8) -> i32) -> ! {
-    let mut argv: Vec<*mut i8> = std::env::args_os()
+    let mut args = std::env::args_os();
+    let program = args.next();
+    let options = options::parse(args).unwrap_or_else(options::usage);
+    let mut argv: Vec<*mut i8> = program
+        .into_iter()
+        .chain(options.program_args.iter().cloned())
         .map(|arg| {
             let mut bytes = arg.into_encoded_bytes();
             bytes.push(0);
@@ -32,6 +43,7 @@ pub fn run_main_with_args(main: fn(i32, *mut *mut i8) -> i32) -> ! {
     let argc = i32::try_from(argv.len()).expect("fewer than 2^31 arguments");
     argv.push(ptr::null_mut());
     let argv = Box::leak(argv.into_boxed_slice()).as_mut_ptr();
+    options.apply_before();
     finish(std::panic::catch_unwind(|| main(argc, argv)))
 }
 

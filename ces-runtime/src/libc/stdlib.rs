@@ -287,6 +287,7 @@ fn parse_double(s: *const i8) -> (f64, usize) {
 /// Flushes stdout (as C's `exit` flushes all streams) and terminates the process.
 pub fn exit(status: i32) -> ! {
     super::stdio::fflush(ptr::null_mut());
+    crate::options::save_at_exit();
     std::process::exit(status)
 }
 

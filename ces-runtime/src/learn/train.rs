@@ -1,0 +1,223 @@
+//! The training operator `y <- target` (paper 3.2): the error metrics of eq. (26) and the
+//! gradient step on every approximator the error depends on.
+
+use super::dual::Dual;
+use super::error::LearnError;
+use super::registry;
+use crate::prob::{Compound, ProbFloat, ProbInt, Scalar};
+
+/// A variable that can be trained towards a target of type `Target`. The error is the squared
+/// deviation of eq. (26), integrated over the variable's and the target's distributions where
+/// they are probabilistic. Targets are constants: their gradients are ignored.
+pub trait Trainable<Target: ?Sized> {
+    fn error(&self, target: &Target) -> Result<Dual, LearnError>;
+}
+
+/// `y <- target`: the error of `y`, then one [`train`] step on it.
+pub fn train_to<Y, T>(y: &Y, target: &T) -> Result<(), LearnError>
+where
+    Y: Trainable<T> + ?Sized,
+    T: ?Sized,
+{
+    train(&y.error(target)?)
+}
+
+/// Σ coefficient·mass: an expectation over a distribution whose masses carry the gradients.
+fn expectation<'a>(terms: impl Iterator<Item = (f64, &'a Dual)>) -> Dual {
+    let mut total = Dual::constant(0.0);
+    for (c, m) in terms {
+        total.add_scaled(c, m);
+    }
+    total
+}
+
+/// `E[x]` and `E[x²]` of a constant distribution given as (value, mass) pairs whose entries
+/// are cells of `width` (0 for atoms, whose spread within the cell is then nothing).
+fn moments<S: Scalar>(support: impl Iterator<Item = (f64, S)>, width: f64) -> (f64, f64) {
+    let (mut m1, mut m2) = (0.0, 0.0);
+    for (v, m) in support {
+        let m = m.value();
+        m1 += m * v;
+        m2 += m * (v * v + width * width / 12.0);
+    }
+    (m1, m2)
+}
+
+/// `E[(y - x)²]` for a distribution `y` (cells of `width`) and a constant target with moments
+/// `(t1, t2)`: per cell `(c² + w²/12) - 2c·t1 + t2`.
+fn against_moments<'a>(
+    y: impl Iterator<Item = (f64, &'a Dual)>,
+    width: f64,
+    (t1, t2): (f64, f64),
+) -> Dual {
+    let spread = width * width / 12.0;
+    expectation(y.map(|(c, m)| (c * c + spread - 2.0 * c * t1 + t2, m)))
+}
+
+fn squared(y: &Dual, t: f64) -> Dual {
+    let d = y.clone() - t;
+    d.clone() * d
+}
+
+impl Trainable<f64> for Dual {
+    fn error(&self, target: &f64) -> Result<Dual, LearnError> {
+        Ok(squared(self, *target))
+    }
+}
+
+impl Trainable<Dual> for Dual {
+    fn error(&self, target: &Dual) -> Result<Dual, LearnError> {
+        Ok(squared(self, target.value()))
+    }
+}
+
+fn check_len(expected: usize, found: usize) -> Result<(), LearnError> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(LearnError::TargetDimension { expected, found })
+    }
+}
+
+impl Trainable<[f64]> for [Dual] {
+    fn error(&self, target: &[f64]) -> Result<Dual, LearnError> {
+        check_len(self.len(), target.len())?;
+        Ok(self
+            .iter()
+            .zip(target)
+            .fold(Dual::constant(0.0), |acc, (y, t)| acc + squared(y, *t)))
+    }
+}
+
+impl Trainable<[Dual]> for [Dual] {
+    fn error(&self, target: &[Dual]) -> Result<Dual, LearnError> {
+        let target: Vec<f64> = target.iter().map(Dual::value).collect();
+        self.error(target.as_slice())
+    }
+}
+
+/// A conventional variable against a probabilistic target: `∫ (y - x)² Pr(x) dx`.
+impl<S: Scalar> Trainable<ProbFloat<S>> for Dual {
+    fn error(&self, target: &ProbFloat<S>) -> Result<Dual, LearnError> {
+        let (t1, t2) = moments(target.support().iter().cloned(), target.cell_width());
+        Ok(squared(self, t1) + (t2 - t1 * t1))
+    }
+}
+
+impl<S: Scalar> Trainable<ProbInt<S>> for Dual {
+    fn error(&self, target: &ProbInt<S>) -> Result<Dual, LearnError> {
+        let (t1, t2) = moments(
+            target.support().iter().map(|(v, m)| (*v as f64, m.clone())),
+            0.0,
+        );
+        Ok(squared(self, t1) + (t2 - t1 * t1))
+    }
+}
+
+/// A distribution against a value: `∫ (y - x)² Pr(y) dy`, exact per cell of a density.
+impl Trainable<f64> for ProbFloat<Dual> {
+    fn error(&self, target: &f64) -> Result<Dual, LearnError> {
+        let support = self.support().iter().map(|(c, m)| (*c, m));
+        Ok(against_moments(
+            support,
+            self.cell_width(),
+            (*target, target * target),
+        ))
+    }
+}
+
+impl Trainable<Dual> for ProbFloat<Dual> {
+    fn error(&self, target: &Dual) -> Result<Dual, LearnError> {
+        self.error(&target.value())
+    }
+}
+
+/// Two distributions: `∫∫ (y - x)² Pr(x) Pr(y) dx dy`.
+impl<S: Scalar> Trainable<ProbFloat<S>> for ProbFloat<Dual> {
+    fn error(&self, target: &ProbFloat<S>) -> Result<Dual, LearnError> {
+        let t = moments(target.support().iter().cloned(), target.cell_width());
+        let support = self.support().iter().map(|(c, m)| (*c, m));
+        Ok(against_moments(support, self.cell_width(), t))
+    }
+}
+
+impl Trainable<f64> for ProbInt<Dual> {
+    fn error(&self, target: &f64) -> Result<Dual, LearnError> {
+        let support = self.support().iter().map(|(v, m)| (*v as f64, m));
+        Ok(against_moments(support, 0.0, (*target, target * target)))
+    }
+}
+
+impl Trainable<i64> for ProbInt<Dual> {
+    fn error(&self, target: &i64) -> Result<Dual, LearnError> {
+        self.error(&(*target as f64))
+    }
+}
+
+impl Trainable<Dual> for ProbInt<Dual> {
+    fn error(&self, target: &Dual) -> Result<Dual, LearnError> {
+        self.error(&target.value())
+    }
+}
+
+impl<S: Scalar> Trainable<ProbInt<S>> for ProbInt<Dual> {
+    fn error(&self, target: &ProbInt<S>) -> Result<Dual, LearnError> {
+        let t = moments(
+            target.support().iter().map(|(v, m)| (*v as f64, m.clone())),
+            0.0,
+        );
+        let support = self.support().iter().map(|(v, m)| (*v as f64, m));
+        Ok(against_moments(support, 0.0, t))
+    }
+}
+
+/// A compound against one value per field: the errors of eq. (26) summed over the fields.
+impl Trainable<[f64]> for Compound<Dual> {
+    fn error(&self, target: &[f64]) -> Result<Dual, LearnError> {
+        check_len(self.dims(), target.len())?;
+        let widths = self.cell_widths();
+        Ok(expectation(self.iter().map(|(p, m)| {
+            let e: f64 = p
+                .iter()
+                .zip(target)
+                .zip(widths)
+                .map(|((x, t), w)| (x - t) * (x - t) + w * w / 12.0)
+                .sum();
+            (e, m)
+        })))
+    }
+}
+
+/// One gradient step for every approximator `error` depends on whose `learning_flag` is set:
+/// the gradient clipped to the bounds, then `v = momentum·v - step_size·g; params += v`.
+///
+/// Bounds act on the Euclidean norm of the approximator's whole gradient: above
+/// `max_gradient` it is scaled down to it, a non-zero gradient below `min_gradient` is scaled
+/// up to it (so plateaus are still left at a minimum speed). A non-finite error or gradient
+/// changes nothing and is reported.
+pub fn train(error: &Dual) -> Result<(), LearnError> {
+    if !error.is_finite() {
+        return Err(LearnError::NotFinite);
+    }
+    registry::with(|r| {
+        for (fa, g) in error.partials() {
+            let a = r.get_mut(*fa);
+            let c = &a.control;
+            if !c.learning {
+                continue;
+            }
+            let norm = g.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let scale = match (c.min_gradient, c.max_gradient) {
+                (_, Some(max)) if norm > max => max / norm,
+                (Some(min), _) if norm > 0.0 && norm < min => min / norm,
+                _ => 1.0,
+            };
+            let (momentum, step) = (c.momentum, c.step_size);
+            for ((p, v), g) in a.params.iter_mut().zip(&mut a.velocity).zip(g) {
+                *v = momentum * *v - step * scale * g;
+                *p += *v;
+            }
+        }
+        Ok(())
+    })
+}
