@@ -1,0 +1,289 @@
+//! The camera: a pinhole camera tilted up by `tilt_deg`, whose picture is sub-sampled to
+//! 10 × 10 RGB. It sees wall above the horizon and floor below, and people as flat frontal
+//! figures (legs, torso, head, two arms with hands) in perspective. The carrier raises an arm to gesture;
+//! since he faces the robot, his left hand appears on the image's right. Lighting (brightness,
+//! colour cast, a left-right slope, flicker) and pixel noise vary as the world file says.
+
+use super::world::{CameraSpec, CarrierSpec, Gesture, Range, Rgb, World};
+use super::{IMAGE_HEIGHT, IMAGE_LEN, IMAGE_WIDTH};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::StandardNormal;
+
+/// The light of one stretch of the day.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Lighting {
+    brightness: f64,
+    tint: Rgb,
+    gradient: f64,
+}
+
+impl Lighting {
+    pub fn draw(spec: &CameraSpec, rng: &mut impl Rng) -> Lighting {
+        let brightness = uniform(rng, spec.brightness);
+        let tint = [0; 3].map(|_| 1.0 + spec.tint_sd * normal(rng));
+        Lighting {
+            brightness,
+            tint,
+            gradient: uniform(rng, spec.gradient),
+        }
+    }
+}
+
+/// What a person wears and how tall they are.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Appearance {
+    pub shirt: Rgb,
+    pub trousers: Rgb,
+    pub skin: Rgb,
+    pub height: f64,
+}
+
+impl Appearance {
+    pub fn draw(
+        shirts: &[Rgb],
+        trousers: &[Rgb],
+        skin: &[Rgb],
+        jitter: f64,
+        height: Range,
+        rng: &mut impl Rng,
+    ) -> Appearance {
+        let mut pick = |palette: &[Rgb]| {
+            let base = palette[rng.random_range(0..palette.len())];
+            base.map(|c| (c + jitter * normal(rng)).clamp(0.0, 1.0))
+        };
+        Appearance {
+            shirt: pick(shirts),
+            trousers: pick(trousers),
+            skin: pick(skin),
+            height: uniform(rng, height),
+        }
+    }
+}
+
+/// A person in front of the camera: `depth` cm ahead, `lateral` cm to the left, arm angles in
+/// degrees above the horizontal (his left arm, his right arm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Figure {
+    pub depth: f64,
+    pub lateral: f64,
+    pub look: Appearance,
+    pub left_arm_deg: f64,
+    pub right_arm_deg: f64,
+}
+
+/// One visit of the carrier: how he looks and holds his arms this time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Visit {
+    pub look: Appearance,
+    pub gesture: Gesture,
+    raised_deg: [f64; 2],
+    lowered_deg: [f64; 2],
+}
+
+impl Visit {
+    pub fn draw(spec: &CarrierSpec, gesture: Gesture, rng: &mut impl Rng) -> Visit {
+        let look = Appearance::draw(
+            &spec.shirts,
+            &spec.trousers,
+            &spec.skin,
+            spec.colour_jitter,
+            spec.height_scale,
+            rng,
+        );
+        Visit {
+            look,
+            gesture,
+            raised_deg: [0; 2].map(|_| uniform(rng, spec.raised_arm_deg)),
+            lowered_deg: [0; 2].map(|_| uniform(rng, spec.lowered_arm_deg)),
+        }
+    }
+
+    /// This frame's (left, right) arm angles: the visit's pose with jitter, and now and then a
+    /// hanging arm half raised, which is still no gesture.
+    pub fn arms(&self, spec: &CarrierSpec, rng: &mut impl Rng) -> (f64, f64) {
+        let raised = [self.gesture.left(), self.gesture.right()];
+        let mut angle = [0.0; 2];
+        for side in 0..2 {
+            let base = if raised[side] {
+                self.raised_deg[side]
+            } else if rng.random_bool(spec.ambiguous_prob) {
+                uniform(rng, spec.ambiguous_arm_deg)
+            } else {
+                self.lowered_deg[side]
+            };
+            angle[side] = base + spec.arm_jitter_deg * normal(rng);
+        }
+        (angle[0], angle[1])
+    }
+}
+
+/// Whether a figure at this position is in the picture (for the gesture labels).
+pub(crate) fn in_view(spec: &CameraSpec, depth: f64, lateral: f64) -> bool {
+    depth > MIN_DEPTH_CM
+        && depth <= spec.max_range_cm
+        && lateral.atan2(depth).abs() <= spec.fov_deg.to_radians() / 2.0
+}
+
+/// Figures closer than this would fill the picture with one pixel of a shirt; not drawn.
+const MIN_DEPTH_CM: f64 = 20.0;
+/// Sub-samples per pixel side, for anti-aliased edges (a hand is about one pixel).
+const SUPERSAMPLE: usize = 3;
+
+/// Renders the picture.
+pub(crate) fn render(
+    spec: &CameraSpec,
+    light: &Lighting,
+    figures: &[Figure],
+    rng: &mut impl Rng,
+) -> [f32; IMAGE_LEN] {
+    let half_tan = (spec.fov_deg.to_radians() / 2.0).tan();
+    let (tilt_sin, tilt_cos) = spec.tilt_deg.to_radians().sin_cos();
+    let mut near_first: Vec<&Figure> = figures
+        .iter()
+        .filter(|f| f.depth > MIN_DEPTH_CM && f.depth <= spec.max_range_cm)
+        .collect();
+    near_first.sort_by(|a, b| a.depth.total_cmp(&b.depth));
+    let flicker = 1.0 + spec.flicker_sd * normal(rng);
+    let (half_w, half_h) = (IMAGE_WIDTH as f64 / 2.0, IMAGE_HEIGHT as f64 / 2.0);
+    let mut image = [0.0f32; IMAGE_LEN];
+    for row in 0..IMAGE_HEIGHT {
+        for col in 0..IMAGE_WIDTH {
+            let mut sum = [0.0; 3];
+            for sr in 0..SUPERSAMPLE {
+                for sc in 0..SUPERSAMPLE {
+                    let u = col as f64 + (sc as f64 + 0.5) / SUPERSAMPLE as f64;
+                    let v = row as f64 + (sr as f64 + 0.5) / SUPERSAMPLE as f64;
+                    // The viewing ray through (u, v) in (ahead, left, up) components, the
+                    // camera tilted up by `tilt_deg`.
+                    let left = (half_w - u) / half_w * half_tan;
+                    let up_in_camera = (half_h - v) / half_h * half_tan;
+                    let ray = Ray {
+                        ahead: tilt_cos - up_in_camera * tilt_sin,
+                        left,
+                        up: tilt_sin + up_in_camera * tilt_cos,
+                    };
+                    let colour = near_first
+                        .iter()
+                        .find_map(|f| figure_colour(f, &ray, spec.height_cm))
+                        .unwrap_or(if ray.up > 0.0 {
+                            spec.wall_rgb
+                        } else {
+                            spec.floor_rgb
+                        });
+                    for ch in 0..3 {
+                        sum[ch] += colour[ch];
+                    }
+                }
+            }
+            let slope = light.gradient * (col as f64 + 0.5 - half_w) / half_w;
+            let light_here = light.brightness * flicker * (1.0 + slope);
+            for ch in 0..3 {
+                let mean = sum[ch] / (SUPERSAMPLE * SUPERSAMPLE) as f64;
+                let value = mean * light_here * light.tint[ch] + spec.pixel_noise_sd * normal(rng);
+                image[(row * IMAGE_WIDTH + col) * 3 + ch] = value.clamp(0.0, 1.0) as f32;
+            }
+        }
+    }
+    image
+}
+
+struct Ray {
+    ahead: f64,
+    left: f64,
+    up: f64,
+}
+
+/// The colour of figure `f` where `ray` meets the plane it stands in, if it covers that point.
+/// Body measurements are those of a 175 cm person, in cm from the floor (z) and from the body's
+/// midline (x, towards the image's right).
+fn figure_colour(f: &Figure, ray: &Ray, camera_height: f64) -> Option<Rgb> {
+    if ray.ahead <= 0.0 {
+        return None;
+    }
+    let t = f.depth / ray.ahead;
+    let s = f.look.height;
+    let x = (f.lateral - t * ray.left) / s;
+    let z = (camera_height + t * ray.up) / s;
+    // His left arm is on the image's right because he faces the camera.
+    for (side, angle) in [(1.0, f.left_arm_deg), (-1.0, f.right_arm_deg)] {
+        let a = angle.to_radians();
+        let dir = (side * a.cos(), a.sin());
+        let shoulder = (side * 20.0, 143.0);
+        let arm_end = (shoulder.0 + 62.0 * dir.0, shoulder.1 + 62.0 * dir.1);
+        let hand = (arm_end.0 + 7.0 * dir.0, arm_end.1 + 7.0 * dir.1);
+        if dist2(x, z, hand) <= 8.0 * 8.0 {
+            return Some(f.look.skin);
+        }
+        if dist_to_segment(x, z, shoulder, arm_end) <= 7.0 {
+            return Some(f.look.shirt);
+        }
+    }
+    if dist2(x, z, (0.0, 163.0)) <= 11.0 * 11.0 {
+        return Some(f.look.skin);
+    }
+    if x.abs() <= 20.0 && (90.0..=148.0).contains(&z) {
+        return Some(f.look.shirt);
+    }
+    if x.abs() <= 17.0 && (0.0..90.0).contains(&z) {
+        return Some(f.look.trousers);
+    }
+    None
+}
+
+fn dist2(x: f64, z: f64, p: (f64, f64)) -> f64 {
+    (x - p.0).powi(2) + (z - p.1).powi(2)
+}
+
+fn dist_to_segment(x: f64, z: f64, a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (ex, ez) = (b.0 - a.0, b.1 - a.1);
+    let t = (((x - a.0) * ex + (z - a.1) * ez) / (ex * ex + ez * ez)).clamp(0.0, 1.0);
+    dist2(x, z, (a.0 + t * ex, a.1 + t * ez)).sqrt()
+}
+
+/// One picture of the carrier as the waiting robot sees him, with its gesture.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GestureSample {
+    pub image: [f32; IMAGE_LEN],
+    pub gesture: Gesture,
+}
+
+/// `n` pictures of the carrier showing the four gestures in turn, each with its own clothes,
+/// lighting, position and arm pose drawn from `world`'s distributions, and no one else in view:
+/// a gesture data set (a world file with other clothes and lighting gives an independent test
+/// set, as the paper's second day did).
+pub fn gesture_samples(world: &World, seed: u64, n: usize) -> Vec<GestureSample> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let carrier = &world.carrier;
+    (0..n)
+        .map(|i| {
+            let gesture = Gesture::ALL[i % Gesture::ALL.len()];
+            let visit = Visit::draw(carrier, gesture, &mut rng);
+            let light = Lighting::draw(&world.camera, &mut rng);
+            let (left_arm_deg, right_arm_deg) = visit.arms(carrier, &mut rng);
+            let figure = Figure {
+                depth: uniform(&mut rng, carrier.distance_cm),
+                lateral: uniform(&mut rng, carrier.lateral_cm),
+                look: visit.look,
+                left_arm_deg,
+                right_arm_deg,
+            };
+            GestureSample {
+                image: render(&world.camera, &light, &[figure], &mut rng),
+                gesture,
+            }
+        })
+        .collect()
+}
+
+pub(crate) fn uniform(rng: &mut impl Rng, r: Range) -> f64 {
+    if r[0] == r[1] {
+        r[0]
+    } else {
+        rng.random_range(r[0]..r[1])
+    }
+}
+
+pub(crate) fn normal(rng: &mut impl Rng) -> f64 {
+    rng.sample(StandardNormal)
+}

@@ -1,0 +1,319 @@
+//! Whole runs: the end-of-run signal, a closed-loop delivery driven through the HAL, the
+//! joystick recording through all missions, determinism by seed, LOAD_DATA, the world file's
+//! checks and the choice of backend from the environment.
+
+use ces_runtime::robot::{
+    hal, record, robot_from_env, run_with_robot, Dataset, Driver, Log, RunEnd, SimRobot, World,
+    IMAGE_LEN,
+};
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::path::{Path, PathBuf};
+
+fn world_path(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../programs/worlds")
+        .join(name)
+}
+
+fn corridor() -> World {
+    World::load(&world_path("corridor.toml")).unwrap()
+}
+
+/// A program that only watches: it never moves.
+fn watch() {
+    let mut scan = [0.0; 24];
+    let mut image = [0.0; IMAGE_LEN];
+    loop {
+        hal::get_sonar(&mut scan);
+        hal::get_odom();
+        hal::get_image(&mut image);
+    }
+}
+
+#[test]
+fn the_run_ends_when_the_last_visit_is_over() {
+    let robot = SimRobot::new(corridor(), 1, Driver::Program, None).unwrap();
+    let (end, robot) = run_with_robot(Box::new(robot), watch);
+    assert!(matches!(end, RunEnd::EndOfRun));
+    let m = robot.metrics();
+    assert_eq!(m.missions.len(), 4);
+    assert!(m
+        .missions
+        .iter()
+        .all(|v| v.arrived_s.is_some() && v.closed_s.is_some()));
+    assert!(m.deliveries.is_empty());
+    // Each visit: the wait, the carrier's show, then 8 s resting at home.
+    let expected: f64 = corridor()
+        .missions
+        .iter()
+        .map(|v| v.wait_s + v.show_s + 8.0)
+        .sum();
+    assert!(
+        (m.time_s - expected).abs() < 1.5,
+        "{} vs {expected}",
+        m.time_s
+    );
+}
+
+#[test]
+fn the_time_limit_ends_a_run_without_missions() {
+    let mut w = corridor();
+    w.missions.clear();
+    w.sim.max_time_s = 10.0;
+    let robot = SimRobot::new(w, 1, Driver::Program, None).unwrap();
+    let (end, robot) = run_with_robot(Box::new(robot), watch);
+    assert!(matches!(end, RunEnd::EndOfRun));
+    assert_eq!(robot.metrics().frames, 21);
+}
+
+#[test]
+fn a_returning_or_panicking_program_is_reported_as_such() {
+    let robot = SimRobot::new(corridor(), 1, Driver::Program, None).unwrap();
+    let (end, robot) = run_with_robot(Box::new(robot), || 3);
+    assert!(matches!(end, RunEnd::Returned(3)));
+    let (end, _) = run_with_robot(robot, || -> i32 { panic!("index out of bounds") });
+    match end {
+        RunEnd::Panicked(p) => assert_eq!(p.downcast_ref::<&str>(), Some(&"index out of bounds")),
+        _ => panic!("expected a panic"),
+    }
+    assert!(
+        std::panic::catch_unwind(hal::horn).is_err(),
+        "no robot outside a program"
+    );
+}
+
+/// Drives with ground truth from GET_TARGET: waits for a gesture, goes to A and/or B, honks,
+/// waits for the button, returns home, as Table 3's scheduler does.
+fn deliver() {
+    let mut scan = [0.0; 24];
+    let mut image = [0.0; IMAGE_LEN];
+    let target = |name| hal::get_target(name).expect("the test world labels everything");
+    let mut goals: Vec<(f64, f64, bool)> = Vec::new();
+    loop {
+        hal::get_sonar(&mut scan);
+        hal::get_odom();
+        hal::get_image(&mut image);
+        let (x, y, theta) = (
+            target("x_target"),
+            target("y_target"),
+            target("theta_target"),
+        );
+        if goals.is_empty() {
+            hal::set_vel(0.0, 0.0);
+            let (left, right) = (target("target_left"), target("target_right"));
+            if left > 0.5 {
+                goals.push((125.0, 1500.0, true));
+            }
+            if right > 0.5 {
+                goals.push((125.0, 2300.0, true));
+            }
+            if !goals.is_empty() {
+                goals.push((125.0, 300.0, false));
+            }
+            continue;
+        }
+        let (gx, gy, honk) = goals[0];
+        if (gx - x).hypot(gy - y) < 25.0 {
+            hal::set_vel(0.0, 0.0);
+            if honk {
+                hal::horn();
+                while !hal::get_button() {}
+            }
+            goals.remove(0);
+            continue;
+        }
+        let err = ((gy - y).atan2(gx - x) - theta + PI).rem_euclid(2.0 * PI) - PI;
+        let trans = if err.abs() < 0.5 && scan[0] > 15.0 && scan[23] > 15.0 {
+            40.0
+        } else {
+            0.0
+        };
+        hal::set_vel(trans, (1.5 * err).clamp(-1.0, 1.0));
+    }
+}
+
+#[test]
+fn a_closed_loop_program_delivers_the_mail() {
+    let mut w = corridor();
+    w.labels.live = w.labels.recorded.clone();
+    w.missions.truncate(1);
+    w.missions[0].gesture = ces_runtime::robot::Gesture::Both;
+    let robot = SimRobot::new(w, 2, Driver::Program, None).unwrap();
+    let (end, robot) = run_with_robot(Box::new(robot), deliver);
+    assert!(matches!(end, RunEnd::EndOfRun));
+    let m = robot.metrics();
+    let places: Vec<_> = m.deliveries.iter().map(|d| d.location.as_deref()).collect();
+    assert_eq!(places, [Some("A"), Some("B")]);
+    assert!(m.deliveries.iter().all(|d| d.mission == Some(0)));
+    assert!(m.missions[0].closed_s.is_some());
+    assert!((m.pose.y - 300.0).abs() < 75.0, "back home: {:?}", m.pose);
+    assert!(m.distance_cm > 2.0 * 2000.0 - 100.0);
+}
+
+#[test]
+fn the_joystick_recording_goes_through_every_mission() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("missions.mcap");
+    let m = record(corridor(), 3, &path, None).unwrap();
+    let places: Vec<_> = m
+        .deliveries
+        .iter()
+        .map(|d| (d.mission, d.location.as_deref()))
+        .collect();
+    // left; none; both; right.
+    assert_eq!(
+        places,
+        [
+            (Some(0), Some("A")),
+            (Some(2), Some("A")),
+            (Some(2), Some("B")),
+            (Some(3), Some("B"))
+        ]
+    );
+    assert!(m.missions.iter().all(|v| v.closed_s.is_some()));
+    let log = Log::read(&path).unwrap();
+    assert_eq!(log.frames.len() as u64, m.frames);
+    // The operator's wobble turns the robot: the corridor angle label varies around π/2.
+    let alphas: Vec<f64> = log
+        .frames
+        .iter()
+        .map(|f| f.labels["alpha_target"])
+        .collect();
+    assert!(alphas.iter().all(|a| (0.0..PI).contains(a)));
+    assert!(alphas.iter().any(|a| (a - FRAC_PI_2).abs() > 0.05));
+}
+
+/// One frame as the program saw it: sonar, image (if read), odometry.
+type Reading = (Vec<f32>, Option<Vec<f32>>, (f32, f32));
+
+fn stream(seed: u64, read_image: bool) -> Vec<Reading> {
+    let robot = SimRobot::new(corridor(), seed, Driver::Program, None).unwrap();
+    let out = std::cell::RefCell::new(Vec::new());
+    let _ = run_with_robot(Box::new(robot), || {
+        let mut scan = [0.0; 24];
+        let mut image = [0.0; IMAGE_LEN];
+        for i in 0..120 {
+            hal::get_sonar(&mut scan);
+            let o = hal::get_odom();
+            let img = read_image.then(|| {
+                hal::get_image(&mut image);
+                image.to_vec()
+            });
+            out.borrow_mut()
+                .push((scan.to_vec(), img, (o.rotation, o.transl)));
+            hal::set_vel(30.0, if i % 20 < 10 { 0.2 } else { -0.2 });
+        }
+    });
+    out.into_inner()
+}
+
+#[test]
+fn the_same_seed_gives_the_same_sensor_streams() {
+    let a = stream(9, true);
+    assert_eq!(a, stream(9, true));
+    assert_ne!(a, stream(10, true));
+    // Not reading the camera leaves the other streams unchanged.
+    let b = stream(9, false);
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!((&x.0, x.2), (&y.0, y.2));
+    }
+}
+
+#[test]
+fn load_data_simulates_labelled_episodes() {
+    let w = corridor();
+    let d = Dataset::generate(&w, 5);
+    assert_eq!(d.records.len(), 4 * 150);
+    assert!(d.records.iter().all(|r| r.sensor_data.len() == 164));
+    let starts: Vec<usize> = (0..d.records.len())
+        .filter(|&i| d.records[i].new_episode_flag == 1)
+        .collect();
+    assert_eq!(starts, [0, 150, 300, 450]);
+    assert!(d
+        .records
+        .iter()
+        .enumerate()
+        .all(|(i, r)| r.episode_num == (i / 150) as i32));
+    // The corridor with its recesses: 12 cm doors on the west wall, the 60 cm niche east.
+    assert_eq!(
+        (d.min_x, d.max_x, d.min_y, d.max_y),
+        (-12.0, 310.0, 0.0, 2600.0)
+    );
+    for r in &d.records {
+        let t = r.target;
+        assert!((0.0..250.0).contains(&t.x) && (0.0..2600.0).contains(&t.y));
+        assert!((0.0..2.0 * PI as f32).contains(&t.theta));
+    }
+    // The robot moves, and odometry says so.
+    assert!(d.records.iter().map(|r| r.transl.abs()).sum::<f32>() > 1000.0);
+    assert_eq!(Dataset::generate(&w, 5), d);
+}
+
+#[test]
+fn world_files_are_checked() {
+    World::load(&world_path("corridor_day2.toml")).unwrap();
+    let text = std::fs::read_to_string(world_path("corridor.toml")).unwrap();
+    let err = World::from_toml(&text.replace("cone_deg", "cone_degrees")).unwrap_err();
+    assert!(err.to_string().contains("cone_degrees"), "{err}");
+    let err = World::from_toml(&text.replace("rays = 7", "rays = 4")).unwrap_err();
+    assert!(err.to_string().contains("sonar.rays"), "{err}");
+    let err = World::from_toml(&text.replace("y_cm = 1450.0", "y_cm = 1270.0")).unwrap_err();
+    assert!(err.to_string().contains("overlaps"), "{err}");
+    let err = World::from_toml(&text.replace("\"x_target\",", "\"z_target\",")).unwrap_err();
+    assert!(err.to_string().contains("z_target"), "{err}");
+    // A world survives its own serialisation (it is stored in every log).
+    let w = corridor();
+    assert_eq!(World::from_toml(&w.to_toml()).unwrap(), w);
+}
+
+#[test]
+fn the_environment_chooses_the_backend() {
+    // The only test that touches these variables.
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("env.mcap");
+    std::env::set_var("CES_ROBOT", "teleport");
+    assert!(robot_from_env()
+        .err()
+        .unwrap()
+        .to_string()
+        .contains("teleport"));
+    std::env::set_var("CES_ROBOT", "record");
+    std::env::remove_var("CES_WORLD");
+    assert!(robot_from_env()
+        .err()
+        .unwrap()
+        .to_string()
+        .contains("CES_WORLD"));
+    std::env::set_var("CES_WORLD", world_path("corridor.toml"));
+    std::env::set_var("CES_SEED", "x");
+    assert!(robot_from_env()
+        .err()
+        .unwrap()
+        .to_string()
+        .contains("CES_SEED"));
+    std::env::set_var("CES_SEED", "8");
+    assert!(robot_from_env()
+        .err()
+        .unwrap()
+        .to_string()
+        .contains("CES_LOG"));
+    std::env::set_var("CES_LOG", &log);
+    let robot = robot_from_env().unwrap();
+    let (end, mut robot) = run_with_robot(robot, || {
+        let mut scan = [0.0; 24];
+        for _ in 0..10 {
+            hal::get_sonar(&mut scan);
+        }
+    });
+    assert!(matches!(end, RunEnd::Returned(())));
+    robot.finish().unwrap();
+    let recorded = Log::read(&log).unwrap();
+    assert_eq!((recorded.seed, recorded.frames.len()), (8, 10));
+    std::env::set_var("CES_ROBOT", "replay");
+    let robot = robot_from_env().unwrap();
+    let (end, _) = run_with_robot(robot, watch);
+    assert!(matches!(end, RunEnd::EndOfRun));
+    for v in ["CES_ROBOT", "CES_WORLD", "CES_SEED", "CES_LOG"] {
+        std::env::remove_var(v);
+    }
+}
