@@ -90,7 +90,10 @@ impl Session {
     pub fn check(&mut self, options: &Options) -> Option<Program> {
         let unit = self.parse(options)?;
         match sema::check(&unit, &self.sources, self.dialect == Dialect::Ces) {
-            Ok(program) => Some(program),
+            Ok((program, warnings)) => {
+                self.diagnostics.extend(warnings);
+                Some(program)
+            }
             Err(diagnostics) => {
                 self.diagnostics.extend(diagnostics);
                 None

@@ -47,6 +47,19 @@ enum Command {
         /// Show the Rust build's messages even when it succeeds.
         #[arg(short, long)]
         verbose: bool,
+        /// Start the program's approximators from the parameters saved in FILE.
+        #[arg(long, value_name = "FILE")]
+        load_params: Option<PathBuf>,
+        /// Save the approximators' parameters to FILE when the program ends.
+        #[arg(long, value_name = "FILE")]
+        save_params: Option<PathBuf>,
+        /// Seed of the approximators' initial parameters.
+        #[arg(long, value_name = "N")]
+        seed: Option<u64>,
+        /// The world file a robot program runs in (default: $CES_WORLD, else
+        /// programs/worlds/corridor.toml beside the runtime).
+        #[arg(long, value_name = "FILE")]
+        world: Option<PathBuf>,
         /// Arguments for the program.
         #[arg(last = true)]
         args: Vec<String>,
@@ -127,6 +140,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             input,
             debug,
             verbose,
+            load_params,
+            save_params,
+            seed,
+            world,
             args,
         } => {
             let (mut session, options) = open(&input)?;
@@ -136,7 +153,26 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 return Ok(ExitCode::from(1));
             };
             let binary = runner::build(&rust, &RunOptions { debug, verbose }).map_err(|e| e.0)?;
-            exec(&binary, &args)
+            // The runtime takes its options off the front; `--ces--` keeps the program's own
+            // arguments from being read as such.
+            let mut runtime_args = Vec::new();
+            if let Some(path) = load_params {
+                runtime_args.push(format!("--ces-load-params={}", path.display()));
+            }
+            if let Some(path) = save_params {
+                runtime_args.push(format!("--ces-save-params={}", path.display()));
+            }
+            if let Some(seed) = seed {
+                runtime_args.push(format!("--ces-seed={seed}"));
+            }
+            runtime_args.push("--ces--".to_string());
+            runtime_args.extend(args);
+            let world = world.or_else(runner::default_world);
+            if let Some(world) = world.filter(|_| std::env::var_os("CES_WORLD").is_none()) {
+                // SAFETY: cesc is single-threaded here, just before it replaces itself.
+                unsafe { std::env::set_var("CES_WORLD", world) };
+            }
+            exec(&binary, &runtime_args)
         }
     }
 }

@@ -45,6 +45,12 @@ pub fn runtime_dir() -> Result<PathBuf, BuildError> {
     })
 }
 
+/// The default world of robot programs: `programs/worlds/corridor.toml` of this repository.
+pub fn default_world() -> Option<PathBuf> {
+    let world = runtime_dir().ok()?.join("../programs/worlds/corridor.toml");
+    world.canonicalize().ok()
+}
+
 /// Builds (or finds in the cache) the executable for `rust_source` and returns its path.
 pub fn build(rust_source: &str, options: &RunOptions) -> Result<PathBuf, BuildError> {
     let runtime = runtime_dir()?;

@@ -1,22 +1,35 @@
-//! The Rust that cesc generates is a user interface: each program in tests/codegen is compiled and
-//! its Rust kept as a snapshot, so every change to the output is seen in review
-//! (`cargo insta review`, or `INSTA_UPDATE=always`, after a deliberate change).
+//! The Rust that cesc generates is a user interface: each program in tests/codegen, and each
+//! sample program under programs/, is compiled and its Rust kept as a snapshot, so every change
+//! to the output is seen in review (`cargo insta review`, or `INSTA_UPDATE=always`, after a
+//! deliberate change).
 
 use cesc::diagnostic::render;
 use cesc::driver::{Options, Session};
+use std::path::Path;
+
+fn compile_to_rust(path: &Path) -> String {
+    let text = std::fs::read_to_string(path).unwrap();
+    let name = path.file_name().unwrap().to_string_lossy().into_owned();
+    let mut session = Session::from_text(name.clone(), Some(path), text);
+    session.compile(&Options::default()).unwrap_or_else(|| {
+        panic!(
+            "{name} did not compile:\n{}",
+            render(&session.sources, &session.diagnostics)
+        )
+    })
+}
 
 #[test]
 fn generated_rust() {
     insta::glob!("codegen", "*.c", |path| {
-        let text = std::fs::read_to_string(path).unwrap();
-        let name = path.file_name().unwrap().to_string_lossy().into_owned();
-        let mut session = Session::from_text(name.clone(), Some(path), text);
-        let rust = session.compile(&Options::default()).unwrap_or_else(|| {
-            panic!(
-                "{name} did not compile:\n{}",
-                render(&session.sources, &session.diagnostics)
-            )
-        });
-        insta::assert_snapshot!(rust);
+        insta::assert_snapshot!(compile_to_rust(path));
+    });
+}
+
+/// The paper's robot programs among them.
+#[test]
+fn generated_rust_of_the_sample_programs() {
+    insta::glob!("../../programs", "*.ces", |path| {
+        insta::assert_snapshot!(compile_to_rust(path));
     });
 }

@@ -21,3 +21,22 @@ fn erroneous_programs_are_rejected_with_located_errors() {
         insta::assert_snapshot!(render(&session.sources, &session.diagnostics));
     });
 }
+
+#[test]
+fn programs_that_cannot_learn_compile_with_located_warnings() {
+    insta::glob!("../../tests/c/warnings", "*.{c,ces}", |path| {
+        let text = std::fs::read_to_string(path).unwrap();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let mut session = Session::from_text(name.clone(), Some(path), text);
+        assert!(
+            session.compile(&Options::default()).is_some(),
+            "{name} did not compile:\n{}",
+            render(&session.sources, &session.diagnostics)
+        );
+        assert!(
+            !session.diagnostics.is_empty(),
+            "{name} compiled without warnings"
+        );
+        insta::assert_snapshot!(render(&session.sources, &session.diagnostics));
+    });
+}

@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 /// One C program under test.
+#[derive(Clone, Debug)]
 pub struct Case {
     /// A Rust-identifier-safe name.
     pub name: String,
@@ -72,8 +73,16 @@ impl CescBatch {
 
     /// Runs `case` and also returns what it wrote to stderr (runtime faults).
     pub fn run_with_stderr(&self, case: &Case) -> Result<(Outcome, String), String> {
+        self.run_with_args(case, &[])
+    }
+
+    /// Runs `case` with command-line arguments (the runtime's `--ces-…` options among them).
+    pub fn run_with_args(&self, case: &Case, args: &[String]) -> Result<(Outcome, String), String> {
         let mut command = Command::new(&self.binary);
-        command.env("CES_BATCH_PROGRAM", &case.name);
+        command.env("CES_BATCH_PROGRAM", &case.name).args(args);
+        // Robot programs run in the default world, as under `cesc run`.
+        let world = Path::new(env!("CARGO_MANIFEST_DIR")).join("../programs/worlds/corridor.toml");
+        command.env("CES_WORLD", world);
         run_with_stderr(command)
     }
 }
@@ -123,7 +132,9 @@ pub fn build_cesc(
         .canonicalize()
         .map_err(|e| e.to_string())?;
     let manifest = format!(
-        "[package]\nname = \"batch\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\nces-runtime = {{ path = {:?} }}\n\n[workspace]\n",
+        // The runtime is optimised (learning programs spend their time in it); the programs
+        // themselves build quickly without.
+        "[package]\nname = \"batch\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\nces-runtime = {{ path = {:?} }}\n\n[profile.dev.package.\"*\"]\nopt-level = 2\n\n[workspace]\n",
         runtime.display().to_string()
     );
     std::fs::write(crate_dir.join("Cargo.toml"), manifest).map_err(|e| e.to_string())?;

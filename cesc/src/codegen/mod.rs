@@ -4,8 +4,10 @@
 //! live in a `State` struct passed to the functions that need it, so a program without pointers
 //! compiles to Rust without `unsafe`; see docs/memory-model.md.
 
+mod learn;
 mod names;
 mod prob;
+mod robot;
 
 use crate::sema::ir::*;
 use crate::sema::types::{IntTy, StructDef, StructId, Type};
@@ -133,14 +135,7 @@ impl<'p> Gen<'p> {
         self.out.push_str(
             "#![allow(non_snake_case, non_camel_case_types, non_upper_case_globals, dead_code, unused_variables, unused_assignments, unreachable_code, unused_comparisons)]\n\n",
         );
-        self.out.push_str("use ces_runtime::libc;\n");
-        if uses_prob(p) {
-            let _ = writeln!(
-                self.out,
-                "use ces_runtime::prob::{{self, OrFault}};\n\n/// Runtime faults name this file.\nconst SOURCE: &str = {source_name:?};"
-            );
-        }
-        self.out.push('\n');
+        let header = std::mem::take(&mut self.out);
         for (i, s) in p.structs.iter().enumerate() {
             if s.is_system || !s.complete {
                 continue;
@@ -175,6 +170,30 @@ impl<'p> Gen<'p> {
             }
         }
         self.entry();
+        // The imports are those the code uses: a program without printf needs no libc.
+        let body = std::mem::replace(&mut self.out, header);
+        let uses = |module: &str| body.contains(&format!("{module}::"));
+        for module in ["learn", "libc", "robot"] {
+            if uses(module) {
+                let _ = writeln!(self.out, "use ces_runtime::{module};");
+            }
+        }
+        let faults = body.contains(".or_fault(SOURCE");
+        let import = match (uses("prob"), faults) {
+            (true, true) => "use ces_runtime::prob::{self, OrFault};\n",
+            (true, false) => "use ces_runtime::prob;\n",
+            (false, true) => "use ces_runtime::prob::OrFault;\n",
+            (false, false) => "",
+        };
+        self.out.push_str(import);
+        if faults {
+            let _ = writeln!(
+                self.out,
+                "\n/// Runtime faults name this file.\nconst SOURCE: &str = {source_name:?};"
+            );
+        }
+        self.out.push('\n');
+        self.out.push_str(&body);
     }
 
     fn state(&mut self) {
@@ -222,7 +241,12 @@ impl<'p> Gen<'p> {
                 format!("{{ {call}; 0 }}")
             }
         };
-        let text = if f.params.len() >= 2 {
+        let robot = self.program.functions.iter().any(|f| f.uses_robot);
+        let text = if robot {
+            // The backend (simulation, recording, replay) comes from the environment; the run
+            // ends cleanly when it is exhausted.
+            format!("ces_runtime::robot::run_robot_main(|| {})", body(""))
+        } else if f.params.len() >= 2 {
             format!(
                 "ces_runtime::run_main_with_args(|argc, argv| {})",
                 body("argc, argv")
@@ -257,6 +281,8 @@ impl<'p> Gen<'p> {
                 }
             }
             Type::Prob(_) | Type::Compound(_) => self.prob_type(ty),
+            Type::Fa => "learn::FaId".into(),
+            Type::Grad => "learn::Dual".into(),
         }
     }
 
@@ -274,6 +300,8 @@ impl<'p> Gen<'p> {
             }
             Type::Array(t, n) => format!("[{}; {}]", self.zero(t), n.unwrap_or(0)),
             Type::Prob(_) | Type::Compound(_) => self.prob_zero(ty),
+            Type::Grad => "learn::Dual::from(0.0)".into(),
+            Type::Fa => unreachable!("an fa declaration carries its initializer"),
             Type::Struct(id) => {
                 let fields: Vec<String> = self.structs()[id.0 as usize]
                     .fields
@@ -419,6 +447,7 @@ impl<'p> Gen<'p> {
         self.line = s.line;
         match &s.kind {
             StmtKind::ProbLoop(l) => self.probloop(l, scope, out),
+            StmtKind::Train(place, target) => self.train(place, target, scope, out),
             StmtKind::Let(id, init) => {
                 let local = &scope.function.locals[id.0 as usize];
                 let m = if local.mutable { "mut " } else { "" };
@@ -679,7 +708,11 @@ impl<'p> Gen<'p> {
                     .join(";\n")
             }
             ExprKind::Cast(inner) if e.ty == Type::Void => self.effect(inner, scope),
-            ExprKind::SetMarginal(..) | ExprKind::ProbPrint(_) => self.value(e, s).text,
+            ExprKind::SetMarginal(..)
+            | ExprKind::ProbPrint(_)
+            | ExprKind::FaConfigure(..)
+            | ExprKind::FaSet(..)
+            | ExprKind::Hal(..) => self.value(e, s).text,
             ExprKind::SetResolution(v) => {
                 let v = self.value(v, s).at(Prec::Cast);
                 format!(
@@ -761,6 +794,18 @@ impl<'p> Gen<'p> {
         name
     }
 
+    /// A place read as a value: a copy, or a clone of what is not `Copy`.
+    fn read_back(&self, place: Code, ty: &Type) -> Code {
+        if ty.is_copy(self.structs()) {
+            code(place.at(Prec::Postfix), Prec::Postfix)
+        } else {
+            code(
+                format!("{}.clone()", place.at(Prec::Postfix)),
+                Prec::Postfix,
+            )
+        }
+    }
+
     /// For `op=`, `++` and `--`: the place and the new value to store in it.
     fn update(
         &mut self,
@@ -772,6 +817,7 @@ impl<'p> Gen<'p> {
             ExprKind::CompoundAssign(op, place, value, op_ty) => {
                 let current = self.place(place, scope, prelude);
                 let place_text = current.text.clone();
+                let current = self.read_back(current, &place.ty);
                 let current = cast_text(current, &place.ty, op_ty, self);
                 let value = self.value(value, scope);
                 let result = self.arith(*op, current, value, op_ty);
@@ -782,8 +828,13 @@ impl<'p> Gen<'p> {
             } => {
                 let current = self.place(place, scope, prelude);
                 let place_text = current.text.clone();
-                let current = code(current.at(Prec::Postfix), Prec::Postfix);
+                let current = self.read_back(current, &place.ty);
                 let new_value = match &place.ty {
+                    Type::Grad => format!(
+                        "{} {} 1.0",
+                        current.text,
+                        if *increment { "+" } else { "-" }
+                    ),
                     Type::Pointer(_) => format!(
                         "{}.wrapping_offset({})",
                         current.text,
@@ -857,6 +908,11 @@ impl<'p> Gen<'p> {
             | ExprKind::Resolution
             | ExprKind::SetResolution(_)
             | ExprKind::ProbPrint(_) => self.prob_value(e, scope),
+            ExprKind::FaDeclare(_)
+            | ExprKind::FaConfigure(..)
+            | ExprKind::FaSet(..)
+            | ExprKind::FaCall(..) => self.learn_value(e, scope),
+            ExprKind::Hal(call, args) => self.hal_value(call, args, scope),
             ExprKind::Unary(op, a) => match op {
                 UnOp::Neg if e.ty.is_floating() => code(
                     format!("-{}", self.value(a, scope).at(Prec::Unary)),
@@ -903,16 +959,24 @@ impl<'p> Gen<'p> {
                 let mut prelude = String::new();
                 let place = self.place(place, scope, &mut prelude).text;
                 let v = self.value(value, scope).text;
+                let store = if e.ty.is_copy(self.structs()) {
+                    "new_"
+                } else {
+                    "new_.clone()"
+                };
                 code(
-                    format!("{{ {prelude}let new_ = {v}; {place} = new_; new_ }}"),
+                    format!("{{ {prelude}let new_ = {v}; {place} = {store}; new_ }}"),
                     Prec::Block,
                 )
             }
             ExprKind::CompoundAssign(..) => {
                 let mut prelude = String::new();
                 let (place, new_value) = self.update(e, scope, &mut prelude);
+                let back = self
+                    .read_back(code(place.clone(), Prec::Postfix), &e.ty)
+                    .text;
                 code(
-                    format!("{{ {prelude}{place} = {new_value}; {place} }}"),
+                    format!("{{ {prelude}{place} = {new_value}; {back} }}"),
                     Prec::Block,
                 )
             }
@@ -989,6 +1053,26 @@ impl<'p> Gen<'p> {
 
     fn arith(&mut self, op: BinOp, a: Code, b: Code, ty: &Type) -> Code {
         use BinOp::*;
+        if *ty == Type::Grad {
+            let symbol = match op {
+                Add => "+",
+                Sub => "-",
+                Mul => "*",
+                Div => "/",
+                _ => unreachable!("only arithmetic carries gradients"),
+            };
+            let prec = if matches!(op, Add | Sub) {
+                Prec::Sum
+            } else {
+                Prec::Product
+            };
+            let right = if prec == Prec::Sum {
+                Prec::Product
+            } else {
+                Prec::Cast
+            };
+            return code(format!("{} {symbol} {}", a.at(prec), b.at(right)), prec);
+        }
         if ty.is_floating() || matches!(op, BitAnd | BitOr | BitXor) {
             // Typed, so that the result can itself be a method receiver.
             let a = if a.text.parse::<i128>().is_ok() {
@@ -1094,6 +1178,18 @@ impl<'p> Gen<'p> {
 
     fn call(&mut self, id: FunctionId, args: &[Expr], scope: Option<&FnScope>) -> Code {
         let f = &self.program.functions[id.0 as usize];
+        if f.is_system && args.first().is_some_and(|a| a.ty == Type::Grad) {
+            // The runtime's dual numbers have math.h's functions as methods.
+            let receiver = self.value(&args[0], scope).at(Prec::Postfix);
+            let rest: Vec<String> = args[1..]
+                .iter()
+                .map(|a| self.value(a, scope).text)
+                .collect();
+            return code(
+                format!("{receiver}.{}({})", f.name, rest.join(", ")),
+                Prec::Postfix,
+            );
+        }
         if f.is_system {
             let fixed = f.params.len().min(args.len());
             let mut texts: Vec<String> = args[..fixed]
@@ -1140,6 +1236,22 @@ impl<'p> Gen<'p> {
 fn cast_text(v: Code, from: &Type, to: &Type, g: &Gen) -> Code {
     if from == to {
         return v;
+    }
+    if *from == Type::Grad {
+        return cast_text(
+            code(format!("{}.value()", v.at(Prec::Postfix)), Prec::Postfix),
+            &Type::Double,
+            to,
+            g,
+        );
+    }
+    if *to == Type::Grad {
+        let v = if *from == Type::Double {
+            v.text
+        } else {
+            format!("{} as f64", v.at(Prec::Cast))
+        };
+        return code(format!("learn::Dual::from({v})"), Prec::Postfix);
     }
     match to {
         Type::Void => code(format!("{{ let _ = {}; }}", v.text), Prec::Block),
@@ -1290,6 +1402,7 @@ fn has_continue(stmts: &[Stmt]) -> bool {
         StmtKind::Switch(sw) => sw.arms.iter().any(|a| has_continue(&a.body)),
         StmtKind::Loop(_)
         | StmtKind::ProbLoop(_)
+        | StmtKind::Train(..)
         | StmtKind::Let(..)
         | StmtKind::Expr(_)
         | StmtKind::Break
@@ -1326,31 +1439,4 @@ fn mentions_state(e: &Expr, p: &Program) -> bool {
         }
         _ => e.children().into_iter().any(|c| mentions_state(c, p)),
     }
-}
-
-/// The program computes with distributions: it needs `ces_runtime::prob`.
-fn uses_prob(p: &Program) -> bool {
-    let prob_type = |t: &Type| match t {
-        Type::Array(e, _) => e.is_probabilistic(),
-        t => t.is_probabilistic(),
-    };
-    p.globals.iter().any(|g| prob_type(&g.ty))
-        || p.structs.iter().any(|s| s.compound_dual.is_some())
-        || p.functions.iter().any(|f| {
-            f.locals.iter().any(|l| prob_type(&l.ty))
-                || f.body.as_ref().is_some_and(|b| {
-                    let mut found = false;
-                    walk_stmts(&b.stmts, &mut |e| found |= mentions_prob(e));
-                    found
-                })
-        })
-}
-
-fn mentions_prob(e: &Expr) -> bool {
-    e.ty.is_probabilistic()
-        || matches!(
-            e.kind,
-            ExprKind::ProbStat(..) | ExprKind::Resolution | ExprKind::SetResolution(_)
-        )
-        || e.children().into_iter().any(mentions_prob)
 }

@@ -16,9 +16,27 @@ pub(super) struct ProbFrame {
 impl Gen<'_> {
     pub(super) fn prob_type(&self, ty: &Type) -> String {
         match ty {
-            Type::Prob(ProbTy::Float) => "prob::ProbFloat".into(),
-            Type::Prob(_) => "prob::ProbInt".into(),
-            _ => "prob::Compound".into(),
+            Type::Prob(ProbTy::Float) => self.with_mass("prob::ProbFloat"),
+            Type::Prob(_) => self.with_mass("prob::ProbInt"),
+            _ => self.with_mass("prob::Compound"),
+        }
+    }
+
+    /// A distribution type with the program's mass type (the default, `f64`, unwritten).
+    fn with_mass(&self, ty: &str) -> String {
+        if self.program.learning {
+            format!("{ty}<{}>", self.mass_type())
+        } else {
+            ty.to_string()
+        }
+    }
+
+    /// A mass read where it is used again later.
+    fn mass_copy(&self, mass: &str) -> String {
+        if self.program.learning {
+            format!("{mass}.clone()")
+        } else {
+            mass.to_string()
         }
     }
 
@@ -82,7 +100,7 @@ impl Gen<'_> {
     }
 
     /// `call.or_fault(...)`: a runtime fault names the CES line being executed.
-    fn fallible(&self, call: String) -> Code {
+    pub(super) fn fallible(&self, call: String) -> Code {
         code(
             format!("{call}.or_fault(SOURCE, {})", self.line),
             Prec::Postfix,
@@ -203,6 +221,11 @@ impl Gen<'_> {
                     (Type::Prob(_), Type::Prob(ProbTy::Float)) => {
                         code(format!("{r}.to_float()"), Prec::Postfix)
                     }
+                    // As C converts a float to _Bool: 0.05 is true, not truncated to 0.
+                    (Type::Prob(ProbTy::Float), Type::Prob(ProbTy::Bool)) => code(
+                        format!("{r}.compare(&prob::ProbFloat::dirac(0.0), prob::Cmp::Ne)"),
+                        Prec::Postfix,
+                    ),
                     (Type::Prob(ProbTy::Float), to) => {
                         let int = self.fallible(format!("{r}.to_int()"));
                         match to {
@@ -303,7 +326,7 @@ impl Gen<'_> {
             ("ProbInt", "i64")
         };
         let kind = if receiver {
-            format!("<prob::{kind}>")
+            format!("<{}>", self.with_mass(&format!("prob::{kind}")))
         } else {
             format!("prob::{kind}")
         };
@@ -331,6 +354,7 @@ impl Gen<'_> {
                             Some(p) => p,
                             None => self.value(p, scope).text,
                         };
+                        let p = self.mass(p);
                         format!("({v}, {p})")
                     })
                     .collect();
@@ -394,7 +418,8 @@ impl Gen<'_> {
             if let Type::Compound(id) = &b.place.ty {
                 let _ = writeln!(
                     out,
-                    "let {cells}: Vec<(Vec<f64>, f64)> = {source}.iter().map(|(p, m)| (p.to_vec(), *m)).collect();"
+                    "let {cells}: Vec<(Vec<f64>, {})> = {source}.iter().map(|(p, m)| (p.to_vec(), m.clone())).collect();",
+                    self.mass_type()
                 );
                 let point = format!("{dual}_point_");
                 let mass = format!("{dual}_mass_");
@@ -408,7 +433,12 @@ impl Gen<'_> {
                     }
                 );
                 let header = format!("for ({point}, {mass}) in &{cells} {{");
-                loops.push((header, format!("*{mass}"), bind));
+                let mass = if self.program.learning {
+                    self.mass_copy(&mass)
+                } else {
+                    format!("*{mass}")
+                };
+                loops.push((header, mass, bind));
                 continuous.push(format!("{source}.is_continuous()"));
             } else {
                 let _ = writeln!(out, "let {cells} = {source}.support().to_vec();");
@@ -421,7 +451,13 @@ impl Gen<'_> {
                     ""
                 };
                 let bind = format!("let {m}{dual}: {dual_ty} = {value} as {dual_ty};");
-                loops.push((format!("for &({value}, {mass}) in &{cells} {{"), mass, bind));
+                // Dual masses are not `Copy`: the cells are borrowed and the masses cloned.
+                let header = if self.program.learning {
+                    format!("for ({value}, {mass}) in {cells}.iter().map(|(v, m)| (*v, m)) {{")
+                } else {
+                    format!("for &({value}, {mass}) in &{cells} {{")
+                };
+                loops.push((header, self.mass_copy(&mass), bind));
                 if b.place.ty == Type::Prob(ProbTy::Float) {
                     continuous.push(format!("{source}.is_continuous()"));
                 }
@@ -457,15 +493,16 @@ impl Gen<'_> {
             let _ = writeln!(out, "{header}");
         }
         let masses: Vec<String> = outer_weight
+            .map(|w| self.mass_copy(&w))
             .into_iter()
             .chain(loops.iter().map(|(_, mass, _)| mass.clone()))
             .collect();
         let weight_value = if masses.is_empty() {
-            "1.0".to_string()
+            self.mass("1.0".to_string())
         } else {
             masses.join(" * ")
         };
-        let _ = writeln!(out, "let {weight}: f64 = {weight_value};");
+        let _ = writeln!(out, "let {weight}: {} = {weight_value};", self.mass_type());
         for id in &l.private {
             let n = name(*id);
             let _ = writeln!(out, "let mut {n} = {n};");
@@ -499,7 +536,7 @@ impl Gen<'_> {
         out.push_str(&body);
         if l.implicit {
             for (b, acc) in l.outs.iter().zip(&accumulators) {
-                let record = record(&name(b.dual), &b.place.ty, acc, &weight);
+                let record = record(&name(b.dual), &b.place.ty, acc, &self.mass_copy(&weight));
                 let _ = writeln!(out, "{record}");
             }
         }
@@ -507,7 +544,7 @@ impl Gen<'_> {
         // enclosing ones' flags outlive the iteration and are cleared.
         for (level, frame) in self.prob_frames.iter().enumerate() {
             for (dual, flag, acc, ty) in &frame.flagged {
-                let record = record(dual, ty, acc, &weight);
+                let record = record(dual, ty, acc, &self.mass_copy(&weight));
                 let clear = if level == depth {
                     String::new()
                 } else {

@@ -11,7 +11,10 @@ use crate::syntax::ast::{
 use std::collections::HashMap;
 use std::rc::Rc;
 
+mod learn;
 mod prob;
+mod robot;
+use learn::FaKey;
 use prob::{ProbScope, RESOLUTION};
 
 /// Checks a translation unit. Errors are collected and checking goes on, so that one run reports
@@ -21,7 +24,7 @@ pub fn check(
     unit: &ast::TranslationUnit,
     sources: &SourceMap,
     ces: bool,
-) -> Result<Program, Vec<Diagnostic>> {
+) -> Result<(Program, Vec<Diagnostic>), Vec<Diagnostic>> {
     let mut checker = Checker {
         sources,
         ces,
@@ -37,6 +40,7 @@ pub fn check(
         calls: Vec::new(),
         scopes: vec![Scope::default()],
         func: None,
+        fa_configs: HashMap::new(),
     };
     for item in &unit.items {
         match item {
@@ -104,6 +108,8 @@ struct Checker<'a> {
     calls: Vec<(FunctionId, FunctionId)>,
     scopes: Vec<Scope>,
     func: Option<FnCtx>,
+    /// What `faconfigure` said about each approximator, in source order.
+    fa_configs: HashMap<FaKey, FaConfig>,
 }
 
 /// What declaration specifiers say, apart from the declarators.
@@ -151,7 +157,7 @@ impl<'a> Checker<'a> {
         self.sources.file(span.file).is_system
     }
 
-    fn finish(mut self) -> Result<Program, Vec<Diagnostic>> {
+    fn finish(mut self) -> Result<(Program, Vec<Diagnostic>), Vec<Diagnostic>> {
         let main = self
             .functions
             .iter()
@@ -190,12 +196,16 @@ impl<'a> Checker<'a> {
         if self.diagnostics.iter().any(Diagnostic::is_error) {
             return Err(self.diagnostics);
         }
-        Ok(Program {
+        let mut program = Program {
             structs: self.structs,
             globals: self.globals,
             functions: self.functions,
             main,
-        })
+            learning: false,
+        };
+        let mut warnings = self.diagnostics;
+        warnings.extend(super::grad::differentiate(&mut program));
+        Ok((program, warnings))
     }
 
     // ---- scopes ----
@@ -420,15 +430,7 @@ impl<'a> Checker<'a> {
             }
             TS::Prob(kind) => Some(Type::Prob(prob::prob_ty(*kind))),
             TS::Compound(spec) => self.compound_type(spec),
-            TS::Fa => {
-                self.error(
-                    "E0207",
-                    "function approximators are not implemented yet",
-                    span,
-                    "CES extension",
-                );
-                None
-            }
+            TS::Fa => Some(Type::Fa),
             _ => unreachable!("keyword types are handled by base_type"),
         }
     }
@@ -558,6 +560,36 @@ impl<'a> Checker<'a> {
             next += 1;
         }
         Some(INT)
+    }
+
+    /// Whether a builtin got between `min` and `max` arguments; E0321 if not.
+    fn arity_ok(
+        &mut self,
+        builtin: &str,
+        args: &[ast::Expr],
+        min: usize,
+        max: usize,
+        span: Span,
+    ) -> bool {
+        if (min..=max).contains(&args.len()) {
+            return true;
+        }
+        let expected = if min == max {
+            min.to_string()
+        } else {
+            format!("{min} to {max}")
+        };
+        let plural = if max == 1 { "" } else { "s" };
+        self.error(
+            "E0321",
+            format!(
+                "`{builtin}` takes {expected} argument{plural}, but {} were given",
+                args.len()
+            ),
+            span,
+            "in this call",
+        );
+        false
     }
 
     fn is_complete(&self, ty: &Type) -> bool {
@@ -701,6 +733,13 @@ impl<'a> Checker<'a> {
             };
             if d.is_typedef {
                 self.bind(&name, Symbol::Typedef(declared.ty));
+                continue;
+            }
+            if base.ty == Type::Fa {
+                let registration = self.fa_declaration(&name, &declared, d.span);
+                if let (Some(stmt), Some(out)) = (registration, out.as_deref_mut()) {
+                    out.push(stmt);
+                }
                 continue;
             }
             if let Type::Function(ft) = &declared.ty {
@@ -868,6 +907,7 @@ impl<'a> Checker<'a> {
             is_system,
             variadic: ft.variadic,
             uses_state: false,
+            uses_robot: false,
             span: name.span,
         });
         self.defined.push(false);
@@ -1321,14 +1361,10 @@ impl<'a> Checker<'a> {
                 Some(kind) => kind,
                 None => return,
             },
-            S::Train(..) => {
-                return self.error(
-                    "E0207",
-                    "the training operator `<-` is not implemented yet",
-                    stmt.span,
-                    "CES extension",
-                );
-            }
+            S::Train(place, target) => match self.train(place, target) {
+                Some(kind) => kind,
+                None => return,
+            },
         };
         let kind = match probabilistic_condition(&kind) {
             None => kind,
@@ -1940,6 +1976,12 @@ impl<'a> Checker<'a> {
             );
             return None;
         };
+        if let Some(result) = self.learn_call(name, args, span) {
+            return result;
+        }
+        if let Some(result) = self.hal_call(name, args, span) {
+            return result;
+        }
         if let Some(result) = self.builtin_call(name, args, span) {
             return result;
         }
@@ -2196,7 +2238,7 @@ impl<'a> Checker<'a> {
                 }
             }
             ExprKind::Global(id) if exposed => self.globals[id.0 as usize].exposed = true,
-            ExprKind::Index(base, _) | ExprKind::Member(base, _) => {
+            ExprKind::Index(base, _) | ExprKind::Member(base, _) | ExprKind::Marginal(base, _) => {
                 self.mark_mutated(base, exposed)
             }
             _ => {}
@@ -2210,6 +2252,11 @@ impl<'a> Checker<'a> {
         value: &ast::Expr,
         span: Span,
     ) -> Checked<Expr> {
+        if op.is_none() {
+            if let Some(result) = self.fa_array_assign(place, value, span) {
+                return result;
+            }
+        }
         let place = self.modifiable(place)?;
         if matches!(place.kind, ExprKind::Resolution) {
             if op.is_some() {

@@ -17,6 +17,8 @@ pub struct Program {
     pub globals: Vec<Global>,
     pub functions: Vec<Function>,
     pub main: Option<FunctionId>,
+    /// Declares an approximator: masses and some floats carry gradients (see `sema::grad`).
+    pub learning: bool,
 }
 
 /// A variable of static storage duration: a global or a `static` local.
@@ -54,6 +56,8 @@ pub struct Function {
     pub variadic: bool,
     /// Reads or writes globals, directly or through its callees: takes the program state.
     pub uses_state: bool,
+    /// Calls the robot interface: the program runs under a robot backend.
+    pub uses_robot: bool,
     pub span: Span,
 }
 
@@ -91,6 +95,8 @@ pub enum StmtKind {
     Return(Option<Expr>),
     /// An explicit `probloop`, or a statement lifted into one (see docs/language.md).
     ProbLoop(ProbLoop),
+    /// `place <- target;`: a gradient step for every approximator that `place` depends on.
+    Train(Expr, Expr),
 }
 
 /// Runs `body` once per combination of the values of `ins`, weighted by its probability, and
@@ -254,6 +260,72 @@ pub enum ExprKind {
     SetResolution(Box<Expr>),
     /// `probprint(x)`: prints a distribution in CES's list syntax.
     ProbPrint(Box<Expr>),
+    /// The initializer of `fa name;`: registers the approximator under its name.
+    FaDeclare(String),
+    /// `faconfigure(&f, KIND, in_dim, IN, out_dim, OUT, extra…)`, extras as double.
+    FaConfigure(Box<Expr>, FaConfig, Vec<Expr>),
+    /// `faset(&f, param, value)`, the value as double.
+    FaSet(Box<Expr>, FaParam, Box<Expr>),
+    /// `f(x)`: the approximator `f` applied to a float array, a distribution or a compound;
+    /// the expression's type is the configured output's.
+    FaCall(Box<Expr>, Box<Expr>),
+    /// A call of the robot interface; its arguments are the places it fills in (or, for
+    /// `SET_VEL`, the two velocities as double).
+    Hal(HalCall, Vec<Expr>),
+}
+
+/// The robot application interface (paper Sections 4 and 5, docs/simulator.md).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum HalCall {
+    Sonar,
+    Odometry,
+    Image,
+    /// `GET_TARGET(&v)`: the label is chosen by the variable's name.
+    Target(String),
+    SetVel,
+    Horn,
+    Button,
+    LoadData,
+}
+
+/// What `faconfigure` fixes about an approximator; the checker knows it at every call.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FaConfig {
+    pub kind: FaKind,
+    pub in_dim: u64,
+    pub in_elem: FaElem,
+    pub out_dim: u64,
+    pub out_elem: FaElem,
+}
+
+/// The approximator families of Section 3.1; the values are the constants of `ces.h`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FaKind {
+    NeuroNet,
+    RadialBasis,
+    Polynomial,
+    Linear,
+}
+
+/// Element types of an approximator's input and output.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FaElem {
+    Float,
+    ProbFloat,
+    ProbInt,
+    ProbChar,
+    ProbBool,
+}
+
+/// The control parameters of Table 1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FaParam {
+    StepSize,
+    Momentum,
+    ParamsInitRange,
+    MinGradient,
+    MaxGradient,
+    LearningFlag,
 }
 
 #[derive(Clone, Debug)]
@@ -293,7 +365,10 @@ impl Expr {
     pub fn children(&self) -> Vec<&Expr> {
         use ExprKind::*;
         match &self.kind {
-            Int(_) | Float(_) | Str(_) | Local(_) | Global(_) | Null | Resolution => vec![],
+            Int(_) | Float(_) | Str(_) | Local(_) | Global(_) | Null | Resolution
+            | FaDeclare(_) => vec![],
+            FaConfigure(fa, _, extras) => std::iter::once(&**fa).chain(extras).collect(),
+            FaSet(a, _, b) | FaCall(a, b) => vec![a, b],
             Unary(_, e)
             | Cast(e)
             | Member(e, _)
@@ -323,7 +398,7 @@ impl Expr {
             | SetMarginal(a, _, b) => vec![a, b],
             IncDec { place, .. } => vec![place],
             Conditional(c, a, b) => vec![c, a, b],
-            Call(_, args) | ProbMath(_, args) => args.iter().collect(),
+            Call(_, args) | ProbMath(_, args) | Hal(_, args) => args.iter().collect(),
             ProbConst(c) => match c {
                 self::ProbConst::Dirac(e) => vec![e],
                 self::ProbConst::Uniform(a, b) | self::ProbConst::Normal(a, b) => vec![a, b],
@@ -334,18 +409,14 @@ impl Expr {
         }
     }
 
-    /// Evaluating it may change something or call something: it must be evaluated exactly once.
-    pub fn has_side_effects(&self) -> bool {
+    /// [`Self::children`], for passes that rewrite them.
+    pub fn children_mut(&mut self) -> Vec<&mut Expr> {
         use ExprKind::*;
-        match &self.kind {
-            Int(_) | Float(_) | Str(_) | Local(_) | Global(_) | Null | Resolution => false,
-            Assign(..)
-            | CompoundAssign(..)
-            | IncDec { .. }
-            | Call(..)
-            | SetMarginal(..)
-            | SetResolution(_)
-            | ProbPrint(_) => true,
+        match &mut self.kind {
+            Int(_) | Float(_) | Str(_) | Local(_) | Global(_) | Null | Resolution
+            | FaDeclare(_) => vec![],
+            FaConfigure(fa, _, extras) => std::iter::once(&mut **fa).chain(extras).collect(),
+            FaSet(a, _, b) | FaCall(a, b) => vec![a, b],
             Unary(_, e)
             | Cast(e)
             | Member(e, _)
@@ -356,32 +427,55 @@ impl Expr {
             | ProbConvert(e)
             | ProbStat(_, e)
             | Inverse(e)
-            | Marginal(e, _) => e.has_side_effects(),
+            | Marginal(e, _)
+            | SetResolution(e)
+            | ProbPrint(e) => vec![e],
             Binary(_, a, b)
             | Logical(_, a, b)
             | PtrOffset(a, b)
             | PtrDiff(a, b)
             | Comma(a, b)
             | Index(a, b)
+            | Assign(a, b)
+            | CompoundAssign(_, a, b, _)
             | ProbBinary(_, a, b)
             | ProbLogical(_, a, b)
             | Bayes(a, b)
             | Trunc(a, b)
-            | Mixture(a, b) => a.has_side_effects() || b.has_side_effects(),
-            ProbMath(_, args) => args.iter().any(Expr::has_side_effects),
+            | Mixture(a, b)
+            | SetMarginal(a, _, b) => vec![a, b],
+            IncDec { place, .. } => vec![place],
+            Conditional(c, a, b) => vec![c, a, b],
+            Call(_, args) | ProbMath(_, args) | Hal(_, args) => args.iter_mut().collect(),
             ProbConst(c) => match c {
-                self::ProbConst::Dirac(e) => e.has_side_effects(),
-                self::ProbConst::Uniform(a, b) | self::ProbConst::Normal(a, b) => {
-                    a.has_side_effects() || b.has_side_effects()
+                self::ProbConst::Dirac(e) => vec![e],
+                self::ProbConst::Uniform(a, b) | self::ProbConst::Normal(a, b) => vec![a, b],
+                self::ProbConst::List(pairs) | self::ProbConst::UniformJoint(pairs) => {
+                    pairs.iter_mut().flat_map(|(a, b)| [a, b]).collect()
                 }
-                self::ProbConst::List(pairs) | self::ProbConst::UniformJoint(pairs) => pairs
-                    .iter()
-                    .any(|(a, b)| a.has_side_effects() || b.has_side_effects()),
             },
-            Conditional(c, a, b) => {
-                c.has_side_effects() || a.has_side_effects() || b.has_side_effects()
-            }
         }
+    }
+
+    /// Evaluating it may change something or call something: it must be evaluated exactly once.
+    pub fn has_side_effects(&self) -> bool {
+        use ExprKind::*;
+        let effect = matches!(
+            self.kind,
+            Assign(..)
+                | CompoundAssign(..)
+                | IncDec { .. }
+                | Call(..)
+                | SetMarginal(..)
+                | SetResolution(_)
+                | ProbPrint(_)
+                | FaDeclare(_)
+                | FaConfigure(..)
+                | FaSet(..)
+                | FaCall(..)
+                | Hal(..)
+        );
+        effect || self.children().into_iter().any(Expr::has_side_effects)
     }
 }
 
@@ -433,6 +527,10 @@ fn visit_stmts(
                 }
             }
             StmtKind::Return(Some(e)) => on_expr(e),
+            StmtKind::Train(place, target) => {
+                on_expr(place);
+                on_expr(target);
+            }
             StmtKind::Break | StmtKind::Continue | StmtKind::Return(None) => {}
             StmtKind::ProbLoop(l) => {
                 on_loop(l);

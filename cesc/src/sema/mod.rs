@@ -2,6 +2,7 @@
 //! checked program ([`ir`]) in which every conversion is explicit. Codegen reads only that.
 
 pub mod check;
+pub mod grad;
 pub mod ir;
 pub mod types;
 

@@ -153,6 +153,11 @@ pub enum Type {
     Prob(ProbTy),
     /// A `compound`: a joint distribution over its fields, each itself probabilistic.
     Compound(StructId),
+    /// `fa`: a handle to a function approximator.
+    Fa,
+    /// A `float` or `double` that carries its gradient with respect to approximators'
+    /// parameters. Only `sema::grad` gives it to values, after checking.
+    Grad,
 }
 
 /// The probabilistic types, each the dual of a conventional one.
@@ -267,7 +272,7 @@ impl Type {
     /// Values of this type own heap memory (distributions): Rust copies them with `.clone()`.
     pub fn is_copy(&self, structs: &[StructDef]) -> bool {
         match self {
-            Type::Prob(_) | Type::Compound(_) => false,
+            Type::Prob(_) | Type::Compound(_) | Type::Grad => false,
             Type::Array(element, _) => element.is_copy(structs),
             Type::Struct(id) => structs[id.0 as usize]
                 .fields
@@ -307,7 +312,12 @@ pub struct Field {
 /// Sizes and alignments, needed by `sizeof`; the same as gcc's on x86-64 and as Rust's `repr(C)`.
 pub fn size_align(ty: &Type, structs: &[StructDef]) -> Option<(u64, u64)> {
     Some(match ty {
-        Type::Void | Type::Function(_) | Type::Prob(_) | Type::Compound(_) => return None,
+        Type::Void
+        | Type::Function(_)
+        | Type::Prob(_)
+        | Type::Compound(_)
+        | Type::Fa
+        | Type::Grad => return None,
         Type::Int(i) => (i.size(), i.size()),
         Type::Float => (4, 4),
         Type::Double | Type::Pointer(_) => (8, 8),
@@ -354,6 +364,8 @@ impl fmt::Display for CType<'_> {
             Type::Function(ft) => write!(f, "function returning {}", show(&ft.ret)),
             Type::Struct(id) => write!(f, "struct {}", self.structs[id.0 as usize].name),
             Type::Prob(p) => write!(f, "{}", p.c_name()),
+            Type::Fa => write!(f, "fa"),
+            Type::Grad => write!(f, "double"),
             Type::Compound(id) => match self.structs[id.0 as usize].name.as_str() {
                 name if name.starts_with("anonymous_") => write!(f, "compound"),
                 name => write!(f, "compound {name}"),

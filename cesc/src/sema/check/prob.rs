@@ -172,7 +172,7 @@ impl Checker<'_> {
         }
     }
 
-    fn new_local(&mut self, name: String, ty: Type, mutable: bool) -> LocalId {
+    pub(super) fn new_local(&mut self, name: String, ty: Type, mutable: bool) -> LocalId {
         let ctx = self.func.as_mut().expect("in a function");
         let id = LocalId(ctx.locals.len() as u32);
         ctx.locals.push(Local { name, ty, mutable });
@@ -180,7 +180,7 @@ impl Checker<'_> {
         id
     }
 
-    fn place_name(&self, place: &Expr) -> String {
+    pub(super) fn place_name(&self, place: &Expr) -> String {
         match &place.kind {
             ExprKind::Local(id) => self.func.as_ref().expect("in a function").locals[id.0 as usize]
                 .name
@@ -732,18 +732,7 @@ impl Checker<'_> {
             return self.distribution_constant(b, args, None, span);
         }
         let count = if b == Builtin::Trunc { 2 } else { 1 };
-        if args.len() != count {
-            self.error(
-                "E0321",
-                format!(
-                    "`{}` takes {count} argument{}, but {} were given",
-                    name.text,
-                    if count == 1 { "" } else { "s" },
-                    args.len()
-                ),
-                span,
-                "in this call",
-            );
+        if !self.arity_ok(&name.text, args, count, count, span) {
             return None;
         }
         // The paper writes both `probtrunc(&y, b)` and `probtrunc(y, b)`.
