@@ -94,6 +94,17 @@ pub fn build_cesc(
     include_dirs: &[PathBuf],
 ) -> Result<CescBatch, String> {
     let crate_dir = work.join("batch");
+    // Every batch is its own package, named after its work directory, and all share one
+    // target directory beside them: the runtime and its dependencies are built once.
+    let package: String = work
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default()
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect();
+    let package = format!("batch_{package}");
+    let target_dir = work.parent().unwrap_or(work).join("batch-target");
     let src = crate_dir.join("src");
     std::fs::create_dir_all(&src).map_err(|e| e.to_string())?;
     let mut rejected = Vec::new();
@@ -134,7 +145,7 @@ pub fn build_cesc(
     let manifest = format!(
         // The runtime is optimised (learning programs spend their time in it); the programs
         // themselves build quickly without.
-        "[package]\nname = \"batch\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\nces-runtime = {{ path = {:?} }}\n\n[profile.dev.package.\"*\"]\nopt-level = 2\n\n[workspace]\n",
+        "[package]\nname = {package:?}\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\nces-runtime = {{ path = {:?} }}\n\n[profile.dev.package.\"*\"]\nopt-level = 2\n\n[workspace]\n",
         runtime.display().to_string()
     );
     std::fs::write(crate_dir.join("Cargo.toml"), manifest).map_err(|e| e.to_string())?;
@@ -149,6 +160,7 @@ pub fn build_cesc(
         ])
         .arg(crate_dir.join("Cargo.toml"))
         .env("RUSTFLAGS", "-D warnings")
+        .env("CARGO_TARGET_DIR", &target_dir)
         .output()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !out.status.success() {
@@ -158,7 +170,7 @@ pub fn build_cesc(
         ));
     }
     Ok(CescBatch {
-        binary: crate_dir.join("target/debug/batch"),
+        binary: target_dir.join("debug").join(&package),
         rejected,
     })
 }
