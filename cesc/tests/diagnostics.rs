@@ -23,7 +23,7 @@ fn erroneous_programs_are_rejected_with_located_errors() {
 }
 
 #[test]
-fn programs_that_cannot_learn_compile_with_located_warnings() {
+fn warned_programs_compile_with_located_warnings() {
     insta::glob!("../../tests/c/warnings", "*.{c,ces}", |path| {
         let text = std::fs::read_to_string(path).unwrap();
         let name = path.file_name().unwrap().to_string_lossy().into_owned();

@@ -4,6 +4,7 @@
 pub mod check;
 pub mod grad;
 pub mod ir;
+pub mod lint;
 pub mod types;
 
 pub use check::check;
