@@ -1,5 +1,5 @@
-//! CES programs with known output: the paper's Section 2 examples under programs/paper and the
-//! cases under tests/ces/run. Each `NAME.ces` has `NAME.expected`, its exact stdout; a
+//! CES programs with known output: the paper's Section 2 examples under programs/paper, the
+//! cases under tests/ces/run and the tutorial's steps under docs/tutorial. Each `NAME.ces` has `NAME.expected`, its exact stdout; a
 //! `NAME.stderr` beside it means the program must stop with a runtime fault (exit status 70)
 //! whose message is that file's content.
 
@@ -31,6 +31,7 @@ fn ces_programs_print_what_they_should() {
         cases.len()
     );
     cases.extend(cases_in(&root.join("ces/run"), "run"));
+    cases.extend(cases_in(&root.join("../docs/tutorial"), "tutorial"));
     let work = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("ces_programs");
     let batch = build_cesc(&cases, &work, &[]).unwrap_or_else(|e| panic!("{e}"));
     let mut failures = Vec::new();
@@ -66,4 +67,36 @@ fn ces_programs_print_what_they_should() {
         cases.len(),
         failures.join("\n")
     );
+}
+
+/// docs/tutorial.md shows each step's program and output as they are in docs/tutorial/, so
+/// that what the reader copies is what the test suite runs.
+#[test]
+fn tutorial_shows_the_steps_it_runs() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs");
+    let doc = std::fs::read_to_string(root.join("tutorial.md")).unwrap();
+    let blocks = |fence: &str| -> Vec<String> {
+        doc.split(fence)
+            .skip(1)
+            .map(|rest| rest.split("```").next().unwrap_or_default().to_string())
+            .collect()
+    };
+    let (programs, outputs) = (blocks("```c\n"), blocks("```text\n"));
+    let steps = cases_in(&root.join("tutorial"), "tutorial");
+    assert!(steps.len() >= 6, "{} tutorial steps", steps.len());
+    assert_eq!(programs.len(), steps.len(), "one program block per step");
+    for ((step, program), output) in steps.iter().zip(&programs).zip(&outputs) {
+        let source = std::fs::read_to_string(&step.source).unwrap();
+        assert_eq!(
+            *program, source,
+            "{}: the page differs from the file",
+            step.name
+        );
+        let expected = std::fs::read_to_string(step.source.with_extension("expected")).unwrap();
+        assert_eq!(
+            *output, expected,
+            "{}: the page shows other output",
+            step.name
+        );
+    }
 }
