@@ -368,9 +368,10 @@ fn output_masses(
             // Only a clipped LINEAR approximator can score every value 0.
             return Err(crate::prob::Fault::ZeroTotal.into());
         }
-        let inv = 1.0 / total;
+        // x / total, not x * (1 / total): with saturated scores the total can be so small
+        // that the derivative of its reciprocal, -1/total², overflows.
         for (m, x) in masses.iter_mut().zip(s) {
-            m.add_product(w, &(x * inv.clone()));
+            m.add_product(w, &(x / total.clone()));
         }
     }
     Ok((masses, ys))

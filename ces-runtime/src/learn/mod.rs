@@ -25,4 +25,6 @@ pub use registry::{
     configure, declare, name, params, set, set_params, set_seed, set_standardiser, Elem, FaId,
     FaKind, Param, DEFAULT_CENTRES, DEFAULT_DEGREE, DEFAULT_HIDDEN, STANDARDISE_CALLS,
 };
-pub use train::{train, train_to, Trainable};
+pub use train::{
+    set_frozen, take_error_stats, train, train_named, train_to, ErrorStats, Trainable,
+};

@@ -22,6 +22,57 @@ where
     train(&y.error(target)?)
 }
 
+/// How one trained variable fared: the errors of its `<-` statements since the statistics
+/// were last taken.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ErrorStats {
+    pub count: u64,
+    pub sum: f64,
+}
+
+impl ErrorStats {
+    pub fn mean(&self) -> Option<f64> {
+        (self.count > 0).then(|| self.sum / self.count as f64)
+    }
+}
+
+thread_local! {
+    /// Evaluation: `<-` measures its error but takes no step.
+    static FROZEN: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    static ERRORS: std::cell::RefCell<std::collections::BTreeMap<String, ErrorStats>> =
+        Default::default();
+}
+
+/// Freezes (or thaws) every approximator: a training workflow evaluates on validation data
+/// with the program unchanged.
+pub fn set_frozen(frozen: bool) {
+    FROZEN.set(frozen);
+}
+
+/// The error statistics of every trained variable, by name, since the last call.
+pub fn take_error_stats() -> std::collections::BTreeMap<String, ErrorStats> {
+    ERRORS.take()
+}
+
+/// `name <- target` as generated code writes it: [`train_to`], with the error recorded under
+/// the variable's name, and no step while frozen.
+pub fn train_named<Y, T>(name: &str, y: &Y, target: &T) -> Result<(), LearnError>
+where
+    Y: Trainable<T> + ?Sized,
+    T: ?Sized,
+{
+    let error = y.error(target)?;
+    ERRORS.with_borrow_mut(|e| {
+        let stats = e.entry(name.to_string()).or_default();
+        stats.count += 1;
+        stats.sum += error.value();
+    });
+    if FROZEN.get() {
+        return Ok(());
+    }
+    train(&error)
+}
+
 /// Σ coefficient·mass: an expectation over a distribution whose masses carry the gradients.
 fn expectation<'a>(terms: impl Iterator<Item = (f64, &'a Dual)>) -> Dual {
     let mut total = Dual::constant(0.0);

@@ -16,6 +16,7 @@ mod backend;
 mod camera;
 mod geom;
 mod log;
+pub mod pipeline;
 mod sim;
 mod sonar;
 mod world;
@@ -173,6 +174,25 @@ pub fn run_robot_main(main: fn() -> i32) -> ! {
     let options =
         crate::options::parse(std::env::args_os().skip(1)).unwrap_or_else(crate::options::usage);
     options.apply_before();
+    if std::env::var("CES_ROBOT").as_deref() == Ok("pipeline") {
+        let report = pipeline::Pipeline::from_env().and_then(|p| pipeline::run_pipeline(main, &p));
+        match report {
+            Ok(r) => println!(
+                "trained for {} epochs (best: {}); {} missions, {} of {} deliveries correct, {} collisions",
+                r.epochs.len(),
+                r.best_epoch,
+                r.missions,
+                r.deliveries_correct,
+                r.deliveries_requested,
+                r.collisions
+            ),
+            Err(e) => {
+                eprintln!("robot: {e}");
+                crate::libc::exit(1)
+            }
+        }
+        crate::libc::exit(0)
+    }
     let robot = match robot_from_env() {
         Ok(robot) => robot,
         Err(e) => {

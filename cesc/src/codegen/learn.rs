@@ -148,8 +148,14 @@ impl Gen<'_> {
         } else {
             y
         };
+        // Named, so that a training workflow can report each trained variable's error.
+        let name = match place.kind {
+            ExprKind::Local(id) => scope.function.locals[id.0 as usize].name.clone(),
+            ExprKind::Global(id) => self.program.globals[id.0 as usize].name.clone(),
+            _ => format!("line {}", self.line),
+        };
         let mut train = format!(
-            "learn::train_to(&{y}, &{t}).or_fault(SOURCE, {})",
+            "learn::train_named({name:?}, &{y}, &{t}).or_fault(SOURCE, {})",
             self.line
         );
         if let Some(name) = self.hal_target(target, scope) {
