@@ -7,6 +7,7 @@
 pub mod codegen;
 pub mod diagnostic;
 pub mod driver;
+pub mod explain;
 pub mod runner;
 pub mod sema;
 pub mod source;

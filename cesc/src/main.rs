@@ -57,12 +57,27 @@ enum Command {
         #[arg(long, value_name = "N")]
         seed: Option<u64>,
         /// The world file a robot program runs in (default: $CES_WORLD, else
-        /// programs/worlds/corridor.toml beside the runtime).
+        /// programs/worlds/corridor.toml beside the runtime). With CES_ROBOT=pipeline the
+        /// program is trained on a recorded run of this world, then evaluated in it.
         #[arg(long, value_name = "FILE")]
         world: Option<PathBuf>,
+        /// How a robot program runs: `sim` (closed loop, the default), `record`, `replay`,
+        /// or `pipeline` (record, train with early stopping, evaluate, write a report);
+        /// sets $CES_ROBOT (docs/simulator.md).
+        #[arg(long, value_name = "MODE")]
+        robot: Option<String>,
         /// Arguments for the program.
         #[arg(last = true)]
         args: Vec<String>,
+    },
+    /// Explain a diagnostic code (as in `error[E0321]`; case does not matter).
+    Explain {
+        /// The code to explain, such as E0321 or W0390.
+        #[arg(required_unless_present = "list")]
+        code: Option<String>,
+        /// List every code with its title.
+        #[arg(long, conflicts_with = "code")]
+        list: bool,
     },
 }
 
@@ -144,6 +159,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             save_params,
             seed,
             world,
+            robot,
             args,
         } => {
             let (mut session, options) = open(&input)?;
@@ -167,12 +183,36 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             runtime_args.push("--ces--".to_string());
             runtime_args.extend(args);
-            let world = world.or_else(runner::default_world);
-            if let Some(world) = world.filter(|_| std::env::var_os("CES_WORLD").is_none()) {
+            // --world beats $CES_WORLD, which beats the default world.
+            let world = world.or_else(|| {
+                std::env::var_os("CES_WORLD")
+                    .is_none()
+                    .then(runner::default_world)
+                    .flatten()
+            });
+            if let Some(mode) = robot {
+                // SAFETY: cesc is single-threaded here, just before it replaces itself.
+                unsafe { std::env::set_var("CES_ROBOT", mode) };
+            }
+            if let Some(world) = world {
                 // SAFETY: cesc is single-threaded here, just before it replaces itself.
                 unsafe { std::env::set_var("CES_WORLD", world) };
             }
             exec(&binary, &runtime_args)
+        }
+        Command::Explain { code, list } => {
+            let text = match code.filter(|_| !list) {
+                None => cesc::explain::list(),
+                Some(code) => match cesc::explain::explain(&code) {
+                    Some(explanation) => cesc::explain::render(explanation),
+                    None => {
+                        let hint = "`cesc explain --list` lists every code";
+                        return Err(format!("unknown diagnostic code `{code}` ({hint})"));
+                    }
+                },
+            };
+            print!("{text}");
+            Ok(ExitCode::SUCCESS)
         }
     }
 }
