@@ -67,6 +67,19 @@ pub struct CescBatch {
 }
 
 impl CescBatch {
+    /// A failure line for every case cesc rejected, with its diagnostics.
+    pub fn rejections(&self) -> Vec<String> {
+        self.rejected
+            .iter()
+            .map(|(name, diagnostics)| format!("{name}: cesc rejected it:\n{diagnostics}"))
+            .collect()
+    }
+
+    /// Whether cesc compiled `case`, so that it can be run.
+    pub fn accepted(&self, case: &Case) -> bool {
+        !self.rejected.iter().any(|(name, _)| *name == case.name)
+    }
+
     pub fn run(&self, case: &Case) -> Result<Outcome, String> {
         self.run_with_stderr(case).map(|(outcome, _)| outcome)
     }

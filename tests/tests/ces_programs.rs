@@ -34,12 +34,9 @@ fn ces_programs_print_what_they_should() {
     cases.extend(cases_in(&root.join("../docs/tutorial"), "tutorial"));
     let work = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("ces_programs");
     let batch = build_cesc(&cases, &work, &[]).unwrap_or_else(|e| panic!("{e}"));
-    let mut failures = Vec::new();
-    for (name, diagnostics) in &batch.rejected {
-        failures.push(format!("{name}: cesc rejected it:\n{diagnostics}"));
-    }
+    let mut failures = batch.rejections();
     for case in &cases {
-        if batch.rejected.iter().any(|(n, _)| *n == case.name) {
+        if !batch.accepted(case) {
             continue;
         }
         let expected_stdout = std::fs::read_to_string(case.source.with_extension("expected"))

@@ -21,12 +21,9 @@ fn corpus_matches_gcc() {
     let work = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("corpus");
     let includes = [root.clone()];
     let batch = build_cesc(&cases, &work, &includes).unwrap_or_else(|e| panic!("{e}"));
-    let mut failures = Vec::new();
-    for (name, diagnostics) in &batch.rejected {
-        failures.push(format!("{name}: cesc rejected it:\n{diagnostics}"));
-    }
+    let mut failures = batch.rejections();
     for case in &cases {
-        if batch.rejected.iter().any(|(n, _)| *n == case.name) {
+        if !batch.accepted(case) {
             continue;
         }
         let expected = run_gcc(case, &work, &includes).unwrap_or_else(|e| panic!("{e}"));

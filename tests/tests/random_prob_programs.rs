@@ -31,13 +31,9 @@ fn random_prob_programs_match_enumeration() {
         })
         .collect();
     let batch = build_cesc(&cases, &work, &[]).unwrap_or_else(|e| panic!("{e}"));
-    let mut failures: Vec<String> = batch
-        .rejected
-        .iter()
-        .map(|(n, d)| format!("{n}: cesc rejected it:\n{d}"))
-        .collect();
+    let mut failures = batch.rejections();
     for (case, expected) in cases.iter().zip(&expected) {
-        if batch.rejected.iter().any(|(n, _)| *n == case.name) {
+        if !batch.accepted(case) {
             continue;
         }
         let actual = batch.run(case).unwrap_or_else(|e| panic!("{e}"));

@@ -27,13 +27,9 @@ fn random_programs_match_gcc() {
         })
         .collect();
     let batch = build_cesc(&cases, &work, &[]).unwrap_or_else(|e| panic!("{e}"));
-    let mut failures: Vec<String> = batch
-        .rejected
-        .iter()
-        .map(|(n, d)| format!("{n}: cesc rejected it:\n{d}"))
-        .collect();
+    let mut failures = batch.rejections();
     for case in &cases {
-        if batch.rejected.iter().any(|(n, _)| *n == case.name) {
+        if !batch.accepted(case) {
             continue;
         }
         let expected = run_gcc(case, &work, &[]).unwrap_or_else(|e| panic!("{e}"));

@@ -149,11 +149,9 @@ impl Gen<'_> {
             y
         };
         // Named, so that a training workflow can report each trained variable's error.
-        let name = match place.kind {
-            ExprKind::Local(id) => scope.function.locals[id.0 as usize].name.clone(),
-            ExprKind::Global(id) => self.program.globals[id.0 as usize].name.clone(),
-            _ => format!("line {}", self.line),
-        };
+        let name = self
+            .variable_name(place, scope)
+            .unwrap_or_else(|| format!("line {}", self.line));
         let mut train = format!(
             "learn::train_named({name:?}, &{y}, &{t}).or_fault(SOURCE, {})",
             self.line

@@ -680,6 +680,15 @@ impl<'p> Gen<'p> {
         rust_name(&scope.expect("locals only inside functions").function.locals[id.0 as usize].name)
     }
 
+    /// The CES name of a variable (a local or a global), as the programmer wrote it.
+    pub(super) fn variable_name(&self, place: &Expr, scope: &FnScope) -> Option<String> {
+        match place.kind {
+            ExprKind::Local(id) => Some(scope.function.locals[id.0 as usize].name.clone()),
+            ExprKind::Global(id) => Some(self.program.globals[id.0 as usize].name.clone()),
+            _ => None,
+        }
+    }
+
     /// An expression evaluated for its effect (an expression statement); empty if it has none to emit.
     fn effect(&mut self, e: &Expr, scope: &FnScope) -> String {
         let s = Some(scope);

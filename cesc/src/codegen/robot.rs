@@ -111,11 +111,7 @@ impl Gen<'_> {
     /// The names `GET_TARGET` fills in anywhere in the program: a `<-` towards one of them
     /// trains only when the latest `GET_TARGET` had a label.
     pub(super) fn hal_target(&self, target: &Expr, scope: &FnScope) -> Option<String> {
-        let name = match target.kind {
-            ExprKind::Local(id) => scope.function.locals[id.0 as usize].name.clone(),
-            ExprKind::Global(id) => self.program.globals[id.0 as usize].name.clone(),
-            _ => return None,
-        };
+        let name = self.variable_name(target, scope)?;
         let mut found = false;
         for body in self
             .program

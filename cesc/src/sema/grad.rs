@@ -435,15 +435,12 @@ impl Fixer<'_> {
             FaCall(..) | ProbStat(Stat::Mean | Stat::Variance | Stat::Prob, _) => {
                 e.ty = with_grad(&e.ty)
             }
+            // Between floating types a gradient survives; to anything else, the plain value.
             Cast(inner) if grad(inner) => {
                 if e.ty.is_floating() {
                     *e = std::mem::replace(&mut **inner, placeholder());
                 } else {
-                    let to = e.ty.clone();
                     coerce(inner, &Type::Double);
-                    if to == Type::Double {
-                        *e = std::mem::replace(&mut **inner, placeholder());
-                    }
                 }
             }
             Binary(op, a, b) if grad(a) || grad(b) => {
@@ -530,29 +527,5 @@ fn warn_untrained(stmts: &[Stmt], deps: &Deps, warnings: &mut Vec<Diagnostic>) {
         };
         warnings.push(Diagnostic::warning("W0390", message, place.span, label));
     };
-    visit_all_stmts(stmts, &mut check);
-}
-
-fn visit_all_stmts(stmts: &[Stmt], f: &mut impl FnMut(&Stmt)) {
-    for s in stmts {
-        f(s);
-        match &s.kind {
-            StmtKind::Block(b) => visit_all_stmts(&b.stmts, f),
-            StmtKind::If(_, then, otherwise) => {
-                visit_all_stmts(&then.stmts, f);
-                if let Some(b) = otherwise {
-                    visit_all_stmts(&b.stmts, f);
-                }
-            }
-            StmtKind::Loop(l) => visit_all_stmts(&l.body.stmts, f),
-            StmtKind::Switch(sw) => {
-                visit_all_stmts(&sw.decls, f);
-                for arm in &sw.arms {
-                    visit_all_stmts(&arm.body, f);
-                }
-            }
-            StmtKind::ProbLoop(l) => visit_all_stmts(&l.body.stmts, f),
-            _ => {}
-        }
-    }
+    walk_statements(stmts, &mut check);
 }

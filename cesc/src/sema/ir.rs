@@ -490,40 +490,46 @@ pub fn walk_stmts(stmts: &[Stmt], f: &mut impl FnMut(&Expr)) {
 
 /// Every probloop in `stmts`, nested ones included, outermost first.
 pub fn walk_probloops(stmts: &[Stmt], f: &mut impl FnMut(&ProbLoop)) {
+    walk_statements(stmts, &mut |s| {
+        if let StmtKind::ProbLoop(l) = &s.kind {
+            f(l)
+        }
+    });
+}
+
+/// Every statement in `stmts`, nested ones included, each before those inside it.
+pub fn walk_statements(stmts: &[Stmt], f: &mut impl FnMut(&Stmt)) {
     visit_stmts(stmts, &mut |_| {}, f);
 }
 
-fn visit_stmts(
-    stmts: &[Stmt],
-    on_expr: &mut impl FnMut(&Expr),
-    on_loop: &mut impl FnMut(&ProbLoop),
-) {
+fn visit_stmts(stmts: &[Stmt], on_expr: &mut impl FnMut(&Expr), on_stmt: &mut impl FnMut(&Stmt)) {
     for s in stmts {
+        on_stmt(s);
         match &s.kind {
             StmtKind::Let(_, init) => walk_init(init, on_expr),
             StmtKind::Expr(e) => on_expr(e),
-            StmtKind::Block(b) => visit_stmts(&b.stmts, on_expr, on_loop),
+            StmtKind::Block(b) => visit_stmts(&b.stmts, on_expr, on_stmt),
             StmtKind::If(c, then, otherwise) => {
                 on_expr(c);
-                visit_stmts(&then.stmts, on_expr, on_loop);
+                visit_stmts(&then.stmts, on_expr, on_stmt);
                 if let Some(b) = otherwise {
-                    visit_stmts(&b.stmts, on_expr, on_loop);
+                    visit_stmts(&b.stmts, on_expr, on_stmt);
                 }
             }
             StmtKind::Loop(l) => {
                 if let Some(c) = &l.cond {
                     on_expr(c);
                 }
-                visit_stmts(&l.body.stmts, on_expr, on_loop);
+                visit_stmts(&l.body.stmts, on_expr, on_stmt);
                 if let Some(step) = &l.step {
                     on_expr(step);
                 }
             }
             StmtKind::Switch(sw) => {
                 on_expr(&sw.scrutinee);
-                visit_stmts(&sw.decls, on_expr, on_loop);
+                visit_stmts(&sw.decls, on_expr, on_stmt);
                 for arm in &sw.arms {
-                    visit_stmts(&arm.body, on_expr, on_loop);
+                    visit_stmts(&arm.body, on_expr, on_stmt);
                 }
             }
             StmtKind::Return(Some(e)) => on_expr(e),
@@ -533,11 +539,10 @@ fn visit_stmts(
             }
             StmtKind::Break | StmtKind::Continue | StmtKind::Return(None) => {}
             StmtKind::ProbLoop(l) => {
-                on_loop(l);
                 for b in l.ins.iter().chain(&l.outs) {
                     on_expr(&b.place);
                 }
-                visit_stmts(&l.body.stmts, on_expr, on_loop);
+                visit_stmts(&l.body.stmts, on_expr, on_stmt);
             }
         }
     }

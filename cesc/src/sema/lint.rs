@@ -94,7 +94,7 @@ impl Lint<'_> {
     fn combined(&mut self, exprs: &[&Expr]) {
         let mut reads: Vec<(&Expr, u32)> = Vec::new();
         for e in exprs {
-            elementwise_reads(e, &mut reads);
+            prob_local_reads(e, true, &mut reads);
         }
         for (i, (later, b)) in reads.iter().enumerate() {
             for (earlier, a) in &reads[..i] {
@@ -145,7 +145,7 @@ impl Lint<'_> {
             return;
         }
         let mut reads = Vec::new();
-        prob_local_reads(value, &mut reads);
+        prob_local_reads(value, false, &mut reads);
         let from: BTreeSet<u32> = reads
             .iter()
             .flat_map(|(_, r)| self.origins[*r as usize].iter().copied())
@@ -159,30 +159,18 @@ impl Lint<'_> {
     }
 }
 
-/// Every probabilistic local `e` reads, with where.
-fn prob_local_reads<'e>(e: &'e Expr, out: &mut Vec<(&'e Expr, u32)>) {
+/// The probabilistic locals `e` reads, with where. With `elementwise`, only those it combines
+/// value by value: `#`, `inverse` and `probtrunc` are left out, since combining estimates that
+/// share a prior is what Bayes updates do (eq. 24 divides the shared prior out again).
+fn prob_local_reads<'e>(e: &'e Expr, elementwise: bool, out: &mut Vec<(&'e Expr, u32)>) {
     match &e.kind {
         ExprKind::Local(id) if e.ty.is_probabilistic() => out.push((e, id.0)),
         // The place assigned is written, not read.
-        ExprKind::Assign(_, value) => prob_local_reads(value, out),
+        ExprKind::Assign(_, value) => prob_local_reads(value, elementwise, out),
+        ExprKind::Bayes(..) | ExprKind::Inverse(_) | ExprKind::Trunc(..) if elementwise => {}
         _ => e
             .children()
             .into_iter()
-            .for_each(|c| prob_local_reads(c, out)),
-    }
-}
-
-/// The probabilistic locals `e` combines value by value. `#`, `inverse` and `probtrunc` are
-/// left out: combining estimates that share a prior is what Bayes updates do (eq. 24 divides
-/// the shared prior out again).
-fn elementwise_reads<'e>(e: &'e Expr, out: &mut Vec<(&'e Expr, u32)>) {
-    match &e.kind {
-        ExprKind::Local(id) if e.ty.is_probabilistic() => out.push((e, id.0)),
-        ExprKind::Assign(_, value) => elementwise_reads(value, out),
-        ExprKind::Bayes(..) | ExprKind::Inverse(_) | ExprKind::Trunc(..) => {}
-        _ => e
-            .children()
-            .into_iter()
-            .for_each(|c| elementwise_reads(c, out)),
+            .for_each(|c| prob_local_reads(c, elementwise, out)),
     }
 }
