@@ -12,6 +12,29 @@ pub mod robot;
 
 use core::ptr;
 
+/// Includes the module that `cesc::build` generated from a CES file in the build script:
+/// `include_ces!(controller);` declares `pub mod controller` from `$OUT_DIR/controller.rs`
+/// (the file stem of `controller.ces`); `include_ces!(controller, "path/to/controller.rs")`
+/// takes the file from elsewhere (`cesc::build::Config::out_dir`). Its functions are `pub`
+/// Rust functions; a robot program's `main` is `run(&mut dyn Robot)`.
+#[macro_export]
+macro_rules! include_ces {
+    ($module:ident) => {
+        $crate::include_ces!(
+            $module,
+            concat!(env!("OUT_DIR"), "/", stringify!($module), ".rs")
+        );
+    };
+    ($module:ident, $($path:tt)+) => {
+        // Generated code keeps C's names and shapes; its warnings are cesc's to fix, not the
+        // application's.
+        #[allow(warnings, clippy::all, clippy::pedantic)]
+        pub mod $module {
+            include!($($path)+);
+        }
+    };
+}
+
 /// Runs C's `int main(void)`, flushes stdout and exits with its status. A panic (e.g. an
 /// out-of-bounds access) still flushes what the program printed before it, then exits with
 /// Rust's panic status 101. The runtime's own options are taken off the command line first

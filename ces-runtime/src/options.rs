@@ -60,7 +60,10 @@ pub fn usage(message: String) -> Options {
 }
 
 impl Options {
+    /// Sets up the process of a generated program before its `main` runs: faults end it as
+    /// C would, and the options take effect.
     pub fn apply_before(&self) {
+        crate::prob::set_exit_on_fault(true);
         if let Some(seed) = self.seed {
             crate::learn::set_seed(seed);
         }

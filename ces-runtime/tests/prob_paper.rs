@@ -276,10 +276,12 @@ fn faults() {
     );
 }
 
-/// `or_fault` ends the process with status 70 and a C-style diagnostic.
+/// In a generated program, `or_fault` ends the process with status 70 and a C-style
+/// diagnostic.
 #[test]
 fn or_fault_exits_with_status_70() {
     if std::env::var_os("CES_PROB_FAULT_CHILD").is_some() {
+        ces_runtime::prob::set_exit_on_fault(true);
         ProbInt::<f64>::from_list(&[(0, -1.0)]).or_fault("robot.ces", 12);
         unreachable!("or_fault returned on a fault");
     }
@@ -293,6 +295,22 @@ fn or_fault_exits_with_status_70() {
     assert!(
         stderr.contains("robot.ces:12: runtime error: negative probability in a distribution"),
         "{stderr}"
+    );
+}
+
+/// Called from a Rust application, `or_fault` panics with the same diagnostic.
+#[test]
+fn or_fault_panics_in_an_embedding() {
+    let payload = std::panic::catch_unwind(|| {
+        ProbInt::<f64>::from_list(&[(0, -1.0)]).or_fault("robot.ces", 12)
+    })
+    .expect_err("a fault does not return");
+    let message = payload
+        .downcast_ref::<String>()
+        .expect("a formatted message");
+    assert_eq!(
+        message,
+        "robot.ces:12: runtime error: negative probability in a distribution"
     );
 }
 

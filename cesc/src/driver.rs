@@ -27,6 +27,7 @@ pub fn with_deep_stack<T: Send>(f: impl FnOnce() -> T + Send) -> T {
 #[derive(Clone, Debug, Default)]
 pub struct Options {
     pub preprocess: PreprocessOptions,
+    pub codegen: codegen::Options,
 }
 
 /// Everything a compilation produced so far, with the sources its diagnostics point into.
@@ -108,7 +109,7 @@ impl Session {
         let file_name = Path::new(&name)
             .file_name()
             .map_or(name.clone(), |n| n.to_string_lossy().into_owned());
-        Some(codegen::generate(&program, &file_name))
+        Some(codegen::generate(&program, &file_name, &options.codegen))
     }
 
     pub fn parse(&mut self, options: &Options) -> Option<TranslationUnit> {

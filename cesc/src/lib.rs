@@ -4,6 +4,7 @@
 //! ([`syntax::preprocess`]) → AST ([`syntax::parser`]) → checked program ([`sema`]) → Rust
 //! ([`codegen`]).
 
+pub mod build;
 pub mod codegen;
 pub mod diagnostic;
 pub mod driver;

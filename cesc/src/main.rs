@@ -225,6 +225,7 @@ fn open(input: &Input) -> Result<(Session, Options), String> {
             include_dirs: input.include.clone(),
             defines: input.define.clone(),
         },
+        ..Options::default()
     };
     Ok((session, options))
 }

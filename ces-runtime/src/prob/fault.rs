@@ -1,6 +1,7 @@
 //! Runtime faults of probabilistic operations, and the one place where a fault ends the program.
 
 use core::fmt;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::resolution::MAX_RESOLUTION;
 
@@ -95,7 +96,8 @@ impl std::error::Error for Fault {}
 /// handles every probabilistic operation (and every learning one: any error that displays).
 pub trait OrFault<T> {
     /// The value, or — on a fault — `{file}:{line}: runtime error: {fault}` on stderr and exit
-    /// status [`FAULT_STATUS`] (stdout is flushed first, as C's `exit` does).
+    /// status [`FAULT_STATUS`] (stdout is flushed first, as C's `exit` does), or a panic with
+    /// that message in an embedding ([`set_exit_on_fault`]).
     fn or_fault(self, file: &str, line: u32) -> T;
 }
 
@@ -108,10 +110,24 @@ impl<T, E: fmt::Display> OrFault<T> for Result<T, E> {
     }
 }
 
-/// Reports a fault and ends the process. The only exit of this module: an embedding that wants
-/// a panic instead changes this function alone.
+static EXIT_ON_FAULT: AtomicBool = AtomicBool::new(false);
+
+/// Whether a fault ends the process. Generated programs' entry points (`run_main`,
+/// `run_robot_main`) say yes, as a C program would exit; in a Rust application that calls
+/// generated modules (the default) a fault panics instead, with the same diagnostic as its
+/// message, so the application can catch it or let it propagate.
+pub fn set_exit_on_fault(exit: bool) {
+    EXIT_ON_FAULT.store(exit, Ordering::Relaxed);
+}
+
+/// Reports a fault: `{file}:{line}: runtime error: {fault}`, on stderr with exit status
+/// [`FAULT_STATUS`], or as a panic (see [`set_exit_on_fault`]).
 #[cold]
 pub fn fail(file: &str, line: u32, fault: impl fmt::Display) -> ! {
-    eprintln!("{file}:{line}: runtime error: {fault}");
+    let diagnostic = format!("{file}:{line}: runtime error: {fault}");
+    if !EXIT_ON_FAULT.load(Ordering::Relaxed) {
+        panic!("{diagnostic}");
+    }
+    eprintln!("{diagnostic}");
     crate::libc::exit(FAULT_STATUS)
 }

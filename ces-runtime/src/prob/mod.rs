@@ -26,7 +26,7 @@ pub use compare::Cmp;
 pub use compound::{Compound, DimKind, Marginal};
 pub use continuous::ProbFloat;
 pub use discrete::ProbInt;
-pub use fault::{fail, Fault, OrFault, FAULT_STATUS, MAX_VALUES};
+pub use fault::{fail, set_exit_on_fault, Fault, OrFault, FAULT_STATUS, MAX_VALUES};
 pub use mixture::{mixture, Mixable};
 pub use resolution::{
     atom_limit, cell_limit, resolution, set_resolution, COMPOUND_BUDGET, DEFAULT_RESOLUTION,

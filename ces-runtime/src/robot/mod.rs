@@ -6,7 +6,7 @@
 //! [`Driver::Joystick`] and a log), and replay of a recorded MCAP log ([`ReplayRobot`]).
 //!
 //! Generated code calls the free functions of [`hal`], which act on the robot that
-//! [`run_robot_main`] (or [`run_with_robot`]) installed for the running program. A backend that
+//! [`run_robot_main`] (or [`run_on`]) installed for the running program. A backend that
 //! runs out (end of the log, last mission over, time limit) ends the run by unwinding with an
 //! [`EndOfRun`] payload from inside the HAL call; the wrapper catches it, so HAL calls simply
 //! return their values and generated code needs no error paths. `docs/simulator.md` describes
@@ -35,8 +35,9 @@ pub use world::{
 
 use serde::{Deserialize, Serialize};
 use std::any::Any;
-use std::cell::RefCell;
+use std::cell::Cell;
 use std::panic::{self, AssertUnwindSafe};
+use std::ptr::NonNull;
 
 /// Sonars on the ring; `GET_SONAR` fills `float[24]`.
 pub const SONAR_COUNT: usize = 24;
@@ -91,8 +92,12 @@ pub trait Robot {
     fn get_image(&mut self, image: &mut [f32; IMAGE_LEN]);
 
     /// `GET_TARGET(&name)`: the ground-truth label called `name` (one of [`TARGETS`]) for the
-    /// current frame, `None` when this backend gives no such label.
-    fn get_target(&mut self, name: &str) -> Option<f64>;
+    /// current frame, `None` when this backend gives no such label (the default: hardware
+    /// has no ground truth, and `<-` towards an unlabelled target does nothing).
+    fn get_target(&mut self, name: &str) -> Option<f64> {
+        let _ = name;
+        None
+    }
 
     /// `SET_VEL(trans, rot)`: translational (cm/s, forward positive) and rotational velocity
     /// (rad/s, counter-clockwise positive), held until the next call.
@@ -111,15 +116,18 @@ pub trait Robot {
     /// What happened so far, for evaluation.
     fn metrics(&self) -> RunMetrics;
 
-    /// Flushes and closes any log; called once when the program is over.
-    fn finish(&mut self) -> Result<(), RobotError>;
+    /// Flushes and closes any log; called once when the program is over (default: nothing
+    /// to close).
+    fn finish(&mut self) -> Result<(), RobotError> {
+        Ok(())
+    }
 }
 
 /// The panic payload with which a HAL call ends the run when its backend is exhausted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct EndOfRun;
 
-/// Ends the run from inside a HAL call: unwinds to [`run_with_robot`] without running the
+/// Ends the run from inside a HAL call: unwinds to [`run_on`] without running the
 /// panic hook, so nothing is printed.
 pub fn end_of_run() -> ! {
     panic::resume_unwind(Box::new(EndOfRun))
@@ -136,32 +144,45 @@ pub enum RunEnd<T> {
 }
 
 thread_local! {
-    static CURRENT: RefCell<Option<Box<dyn Robot>>> = const { RefCell::new(None) };
+    /// The robot the running program's HAL calls act on, installed by [`run_on`] for the
+    /// duration of one run only (the lifetime is erased there; see its safety comment).
+    static CURRENT: Cell<Option<NonNull<dyn Robot>>> = const { Cell::new(None) };
 }
 
-/// Runs `main` with `robot` as the robot the [`hal`] functions act on (on this thread), and
-/// gives the robot back with how the run ended. The robot is not finished: call
+/// Runs `main` with `robot` as the robot the [`hal`] functions act on (on this thread) and
+/// says how the run ended. This is how a Rust application runs a CES control loop against
+/// its own hardware: generated modules' `run` calls it. The robot is not finished: call
 /// [`Robot::finish`] to close its log.
-pub fn run_with_robot<T>(
-    robot: Box<dyn Robot>,
-    main: impl FnOnce() -> T,
-) -> (RunEnd<T>, Box<dyn Robot>) {
-    CURRENT.with_borrow_mut(|slot| {
-        assert!(
-            slot.is_none(),
-            "a robot program is already running on this thread"
-        );
-        *slot = Some(robot);
-    });
-    let outcome = panic::catch_unwind(AssertUnwindSafe(main));
-    let robot = CURRENT
-        .with_borrow_mut(Option::take)
-        .expect("the robot stays installed while the program runs");
-    let end = match outcome {
+pub fn run_on<T>(robot: &mut dyn Robot, main: impl FnOnce() -> T) -> RunEnd<T> {
+    assert!(
+        CURRENT.get().is_none(),
+        "a robot program is already running on this thread"
+    );
+    // SAFETY: only the lifetime is erased. The pointer is removed again before `run_on`
+    // returns (the guard also runs when `main` unwinds), and `hal::with` dereferences it only
+    // while it is installed, so it never outlives the borrow of `robot`.
+    let robot: NonNull<dyn Robot + 'static> = unsafe { std::mem::transmute(NonNull::from(robot)) };
+    struct Uninstall;
+    impl Drop for Uninstall {
+        fn drop(&mut self) {
+            CURRENT.set(None);
+        }
+    }
+    CURRENT.set(Some(robot));
+    let _uninstall = Uninstall;
+    match panic::catch_unwind(AssertUnwindSafe(main)) {
         Ok(value) => RunEnd::Returned(value),
         Err(payload) if payload.is::<EndOfRun>() => RunEnd::EndOfRun,
         Err(payload) => RunEnd::Panicked(payload),
-    };
+    }
+}
+
+/// [`run_on`] for a robot the caller hands over, given back with how the run ended.
+pub fn run_with_robot<T>(
+    mut robot: Box<dyn Robot>,
+    main: impl FnOnce() -> T,
+) -> (RunEnd<T>, Box<dyn Robot>) {
+    let end = run_on(robot.as_mut(), main);
     (end, robot)
 }
 
@@ -175,17 +196,10 @@ pub fn run_robot_main(main: fn() -> i32) -> ! {
         crate::options::parse(std::env::args_os().skip(1)).unwrap_or_else(crate::options::usage);
     options.apply_before();
     if std::env::var("CES_ROBOT").as_deref() == Ok("pipeline") {
-        let report = pipeline::Pipeline::from_env().and_then(|p| pipeline::run_pipeline(main, &p));
+        let report = pipeline::Pipeline::from_env()
+            .and_then(|p| Ok((pipeline::run_pipeline(main, &p)?, p.report())));
         match report {
-            Ok(r) => println!(
-                "trained for {} epochs (best: {}); {} missions, {} of {} deliveries correct, {} collisions",
-                r.epochs.len(),
-                r.best_epoch,
-                r.missions,
-                r.deliveries_correct,
-                r.deliveries_requested,
-                r.collisions
-            ),
+            Ok((r, path)) => print!("{}", r.summary(&path)),
             Err(e) => {
                 eprintln!("robot: {e}");
                 crate::libc::exit(1)
@@ -232,14 +246,24 @@ pub fn run_robot_main(main: fn() -> i32) -> ! {
 /// robot around. Each panics if no robot program is running on this thread.
 pub mod hal {
     use super::{Dataset, Odometry, Robot, CURRENT, IMAGE_LEN, SONAR_COUNT};
+    use std::ptr::NonNull;
 
+    /// Calls `f` on the installed robot. The pointer is taken out of `CURRENT` for the call,
+    /// so a robot whose methods called the HAL again would find none rather than alias itself.
     fn with<T>(f: impl FnOnce(&mut dyn Robot) -> T) -> T {
-        CURRENT.with_borrow_mut(|slot| {
-            let robot = slot
-                .as_deref_mut()
-                .expect("robot HAL called outside a robot program (run it with run_robot_main)");
-            f(robot)
-        })
+        struct Reinstall(NonNull<dyn Robot>);
+        impl Drop for Reinstall {
+            fn drop(&mut self) {
+                CURRENT.set(Some(self.0));
+            }
+        }
+        let robot = CURRENT.take().expect(
+            "robot HAL called outside a robot program (run it with run_robot_main or run_on)",
+        );
+        let reinstall = Reinstall(robot);
+        // SAFETY: `run_on` installed this pointer from a `&mut dyn Robot` that outlives the
+        // run, and it is out of `CURRENT` while `f` holds the only reference made from it.
+        f(unsafe { &mut *reinstall.0.as_ptr() })
     }
 
     /// `GET_SONAR(scan)`.

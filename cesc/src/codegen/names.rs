@@ -21,9 +21,15 @@ const TAKEN: &[&str] = &[
     "libc",
     "ces_main",
     "ces_runtime",
+    "run",
     "core",
     "std",
 ];
+
+/// Whether `name` cannot stand as a plain Rust identifier of its own.
+pub fn is_reserved(name: &str) -> bool {
+    TAKEN.contains(&name) || RUST_KEYWORDS.contains(&name)
+}
 
 pub fn rust_name(c_name: &str) -> String {
     if TAKEN.contains(&c_name) {
