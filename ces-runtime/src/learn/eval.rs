@@ -271,7 +271,9 @@ fn run(fa: FaId, input: &FaInput, wanted: Wanted) -> Result<Scored, LearnError> 
             }
             ys
         };
-        let learning = a.control.learning;
+        // Frozen (a training workflow's validation or evaluation), a call neither updates
+        // the standardiser nor computes gradients that no step will use.
+        let learning = a.control.learning && !super::train::frozen();
         if learning && a.standardiser.learning() {
             for (x, w) in cases.points.chunks(in_dim).zip(&cases.weights) {
                 a.standardiser.observe(x, w.value());

@@ -26,5 +26,6 @@ pub use registry::{
     FaKind, Param, DEFAULT_CENTRES, DEFAULT_DEGREE, DEFAULT_HIDDEN, STANDARDISE_CALLS,
 };
 pub use train::{
-    set_frozen, take_error_stats, train, train_named, train_to, ErrorStats, Trainable,
+    record_estimates, set_frozen, take_error_stats, take_estimates, train, train_named, train_to,
+    ErrorStats, Estimate, Point, Trainable,
 };

@@ -41,6 +41,9 @@ thread_local! {
     static FROZEN: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
     static ERRORS: std::cell::RefCell<std::collections::BTreeMap<String, ErrorStats>> =
         Default::default();
+    static ESTIMATES: std::cell::RefCell<
+        Option<std::collections::BTreeMap<String, Vec<Estimate>>>,
+    > = const { std::cell::RefCell::new(None) };
 }
 
 /// Freezes (or thaws) every approximator: a training workflow evaluates on validation data
@@ -54,18 +57,95 @@ pub fn take_error_stats() -> std::collections::BTreeMap<String, ErrorStats> {
     ERRORS.take()
 }
 
+pub(crate) fn frozen() -> bool {
+    FROZEN.get()
+}
+
+/// One `name <- target` as recorded by [`record_estimates`]: the variable's expected value
+/// and the target's, in the order the statements ran.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Estimate {
+    pub estimate: f64,
+    pub target: f64,
+}
+
+/// Starts (or stops) recording every `<-`'s [`Estimate`] by variable name, for evaluations
+/// that need more than the mean error (a heading error in degrees, a classification rate).
+/// Starting discards what was recorded.
+pub fn record_estimates(on: bool) {
+    ESTIMATES.set(on.then(Default::default));
+}
+
+/// What was recorded since [`record_estimates`] was started (or last taken); recording goes on.
+pub fn take_estimates() -> std::collections::BTreeMap<String, Vec<Estimate>> {
+    ESTIMATES.with_borrow_mut(|e| e.as_mut().map(std::mem::take).unwrap_or_default())
+}
+
+/// The expected value of a trained variable or of a target, where it is one number.
+pub trait Point {
+    fn point(&self) -> Option<f64>;
+}
+
+impl Point for f64 {
+    fn point(&self) -> Option<f64> {
+        Some(*self)
+    }
+}
+
+impl Point for i64 {
+    fn point(&self) -> Option<f64> {
+        Some(*self as f64)
+    }
+}
+
+impl Point for Dual {
+    fn point(&self) -> Option<f64> {
+        Some(self.value())
+    }
+}
+
+impl<S: Scalar> Point for ProbFloat<S> {
+    fn point(&self) -> Option<f64> {
+        Some(self.mean().value())
+    }
+}
+
+impl<S: Scalar> Point for ProbInt<S> {
+    fn point(&self) -> Option<f64> {
+        Some(self.mean().value())
+    }
+}
+
+impl<T> Point for [T] {
+    fn point(&self) -> Option<f64> {
+        None
+    }
+}
+
+impl<S: Scalar> Point for Compound<S> {
+    fn point(&self) -> Option<f64> {
+        None
+    }
+}
+
 /// `name <- target` as generated code writes it: [`train_to`], with the error recorded under
 /// the variable's name, and no step while frozen.
 pub fn train_named<Y, T>(name: &str, y: &Y, target: &T) -> Result<(), LearnError>
 where
-    Y: Trainable<T> + ?Sized,
-    T: ?Sized,
+    Y: Trainable<T> + Point + ?Sized,
+    T: Point + ?Sized,
 {
     let error = y.error(target)?;
     ERRORS.with_borrow_mut(|e| {
         let stats = e.entry(name.to_string()).or_default();
         stats.count += 1;
         stats.sum += error.value();
+    });
+    ESTIMATES.with_borrow_mut(|e| {
+        if let (Some(e), Some(estimate), Some(target)) = (e, y.point(), target.point()) {
+            let list = e.entry(name.to_string()).or_default();
+            list.push(Estimate { estimate, target });
+        }
     });
     if FROZEN.get() {
         return Ok(());
@@ -271,4 +351,42 @@ pub fn train(error: &Dual) -> Result<(), LearnError> {
         }
         Ok(())
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn estimates_are_recorded_only_while_asked_for() {
+        let y =
+            ProbFloat::<Dual>::from_atoms(vec![(1.0, Dual::from(0.25)), (3.0, Dual::from(0.75))])
+                .unwrap();
+        set_frozen(true);
+        train_named("y", &y, &2.0).unwrap();
+        record_estimates(true);
+        train_named("y", &y, &2.0).unwrap();
+        train_named("k", &Dual::from(4.0), &5.0).unwrap();
+        let got = take_estimates();
+        assert_eq!(
+            got["y"],
+            vec![Estimate {
+                estimate: 2.5,
+                target: 2.0
+            }]
+        );
+        assert_eq!(
+            got["k"],
+            vec![Estimate {
+                estimate: 4.0,
+                target: 5.0
+            }]
+        );
+        assert!(take_estimates().is_empty(), "taken");
+        record_estimates(false);
+        train_named("y", &y, &2.0).unwrap();
+        assert!(take_estimates().is_empty());
+        set_frozen(false);
+        take_error_stats();
+    }
 }

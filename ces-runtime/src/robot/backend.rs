@@ -149,6 +149,13 @@ impl SimRobot {
         })
     }
 
+    /// GET_TARGET then answers these labels (the world's `labels.live` otherwise): an
+    /// evaluation with learning frozen lets `<-` measure the program's errors.
+    pub fn answering(mut self, labels: Vec<String>) -> SimRobot {
+        self.answered = labels;
+        self
+    }
+
     /// LOAD_DATA then loads this log instead of simulating the world's data set.
     pub fn with_dataset(mut self, path: PathBuf) -> SimRobot {
         self.data = Some(path);

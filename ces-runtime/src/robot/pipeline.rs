@@ -1,40 +1,61 @@
-//! The paper's training workflow (Sections 4.1, 4.7) for a robot program: record a run in
-//! the world (the joystick drives, sensors and labels are logged), split it into training
-//! and validation halves, train for epochs — each one the program run from its start over
-//! the training half, the approximators' parameters carried over — with early stopping on
-//! the validation error, keep the best parameters, and finally run the trained program in
-//! closed loop with learning frozen. `CES_ROBOT=pipeline` selects it; the report is JSON.
+//! The paper's training workflow (Sections 4.1, 4.5, 4.7) for a robot program: record labelled
+//! data in the world, train for epochs — each one the program run from its start over every
+//! training log, the approximators' parameters carried over — with early stopping on the
+//! validation logs, keep the best parameters, test the gestures on another day's data, and
+//! run the trained program in closed loop with learning frozen. `CES_ROBOT=pipeline` selects
+//! it; the report is JSON. docs/simulator.md describes the data sets and every figure.
 
+use std::collections::BTreeMap;
+use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 
 use super::backend::{record, ReplayRobot, RobotError, SimRobot};
-use super::log::Log;
-use super::sim::{Driver, RunMetrics};
-use super::world::{Gesture, World};
+use super::log::{Frame, Log, LogWriter};
+use super::sim::{Driver, RunMetrics, Simulator};
+use super::world::{Gesture, Mission, World};
 use super::{run_with_robot, RunEnd};
-use crate::learn;
+use crate::learn::{self, Estimate};
 
 /// What the workflow runs on and where it writes.
 #[derive(Debug, Clone)]
 pub struct Pipeline {
     pub world: PathBuf,
+    /// The "day 2" world of the independent gesture test set (`None`: no test).
+    pub test_world: Option<PathBuf>,
     pub seed: u64,
-    /// Frames recorded for training and validation (`None`: the whole mission list).
-    pub frames: Option<u64>,
+    /// Labelled sonar/odometry samples, split in two runs from home: training, validation.
+    pub samples: usize,
+    /// Labelled images, split 115 : 84 as the paper's 199 (training, validation).
+    pub images: usize,
+    /// Images of the independent test set.
+    pub test_images: usize,
     pub max_epochs: usize,
     /// Epochs without a better validation error before training stops.
     pub patience: usize,
-    /// The recorded log, the best parameters and the report.
-    pub log: PathBuf,
-    pub params: PathBuf,
-    pub report: PathBuf,
+    /// The stem of the files written: `STEM.*.mcap` (the data sets), `STEM.params.json`
+    /// (the best parameters), `STEM.report.json`.
+    pub out: PathBuf,
 }
 
+/// The paper's amounts of data (Sections 4.1 and 4.5).
+pub const PAPER_SAMPLES: usize = 317;
+pub const PAPER_IMAGES: usize = 199;
+pub const PAPER_TEST_IMAGES: usize = 138;
+
+/// Localization samples are every second frame of a run (1 s apart, as the paper's 317
+/// measurements in about 3 minutes), so that the two runs cover a whole delivery and return.
+const SAMPLE_STRIDE: usize = 2;
+
+const LOCALIZATION_LABELS: [&str; 4] = ["alpha_target", "theta_target", "x_target", "y_target"];
+const GESTURE_LABELS: [&str; 2] = ["target_left", "target_right"];
+
 impl Pipeline {
-    /// From the environment: `CES_WORLD`, `CES_SEED`, `CES_FRAMES`, `CES_EPOCHS`,
-    /// `CES_PATIENCE`, and `CES_OUT` (the stem of the files written; default `robot`).
+    /// From the environment: `CES_WORLD`, `CES_TEST_WORLD` (default: `NAME_day2.toml` beside
+    /// the world if it exists), `CES_SEED`, `CES_SAMPLES`, `CES_IMAGES`, `CES_TEST_IMAGES`,
+    /// `CES_EPOCHS`, `CES_PATIENCE`, and `CES_OUT` (default `robot`).
     pub fn from_env() -> Result<Pipeline, RobotError> {
         let var = |name: &str| std::env::var(name).ok();
         let number = |name: &str, default: u64| -> Result<u64, RobotError> {
@@ -45,21 +66,41 @@ impl Pipeline {
                 }),
             }
         };
-        let world = var("CES_WORLD")
-            .ok_or_else(|| RobotError::Config("CES_ROBOT=pipeline needs CES_WORLD".into()))?;
-        let out = var("CES_OUT").unwrap_or_else(|| "robot".into());
+        let world: PathBuf = var("CES_WORLD")
+            .ok_or_else(|| RobotError::Config("CES_ROBOT=pipeline needs CES_WORLD".into()))?
+            .into();
+        let test_world = match var("CES_TEST_WORLD") {
+            Some(path) => Some(PathBuf::from(path)),
+            None => world
+                .file_stem()
+                .map(|stem| world.with_file_name(format!("{}_day2.toml", stem.to_string_lossy())))
+                .filter(|p| p.exists()),
+        };
         Ok(Pipeline {
-            world: world.into(),
+            world,
+            test_world,
             seed: number("CES_SEED", 0)?,
-            frames: var("CES_FRAMES")
-                .map(|_| number("CES_FRAMES", 0))
-                .transpose()?,
-            max_epochs: number("CES_EPOCHS", 20)? as usize,
+            samples: number("CES_SAMPLES", PAPER_SAMPLES as u64)? as usize,
+            images: number("CES_IMAGES", PAPER_IMAGES as u64)? as usize,
+            test_images: number("CES_TEST_IMAGES", 400)? as usize,
+            max_epochs: number("CES_EPOCHS", 12)? as usize,
             patience: number("CES_PATIENCE", 3)? as usize,
-            log: PathBuf::from(format!("{out}.train.mcap")),
-            params: PathBuf::from(format!("{out}.params.json")),
-            report: PathBuf::from(format!("{out}.report.json")),
+            out: var("CES_OUT").unwrap_or_else(|| "robot".into()).into(),
         })
+    }
+
+    fn file(&self, suffix: &str) -> PathBuf {
+        let mut name = self.out.clone().into_os_string();
+        name.push(suffix);
+        name.into()
+    }
+
+    pub fn params(&self) -> PathBuf {
+        self.file(".params.json")
+    }
+
+    pub fn report(&self) -> PathBuf {
+        self.file(".report.json")
     }
 }
 
@@ -67,49 +108,194 @@ impl Pipeline {
 #[derive(Debug, Clone, Serialize)]
 pub struct Epoch {
     pub epoch: usize,
-    pub training: std::collections::BTreeMap<String, f64>,
-    pub validation: std::collections::BTreeMap<String, f64>,
+    pub training: BTreeMap<String, f64>,
+    pub validation: BTreeMap<String, f64>,
     /// What early stopping minimises: the validation means, each relative to its value in
     /// the first epoch (variables are in different units: cm² for x, rad² for alpha).
     pub validation_error: f64,
 }
 
+/// How much labelled data training used.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TrainingData {
+    pub labelled_sonar_odometry_samples: usize,
+    pub labelled_images: usize,
+    pub training_samples: usize,
+    pub validation_samples: usize,
+    pub training_images: usize,
+    pub validation_images: usize,
+}
+
+/// Gesture recognition on a set of images, each classified as the scheduler does (a hand is
+/// up when its probability exceeds 0.5). A *positive* image shows some gesture (a hand up):
+/// a false positive is an image without a gesture in which one is seen, a false negative an
+/// image with a gesture in which none is seen; an image whose gesture is seen as another one
+/// (left for both, ...) is neither, but is not correct either.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct GestureScore {
+    pub images: usize,
+    pub positives: usize,
+    pub correct: usize,
+    pub false_positives: usize,
+    pub false_negatives: usize,
+    pub accuracy: Option<f64>,
+    pub false_positive_rate: Option<f64>,
+    pub false_negative_rate: Option<f64>,
+}
+
+/// The program's estimates against the truth.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Tracking {
+    pub frames: usize,
+    /// Mean absolute error of `alpha` (the corridor angle, modulo 180°).
+    pub heading_error_deg: Option<f64>,
+    pub x_rmse_m: Option<f64>,
+    pub y_rmse_m: Option<f64>,
+    /// The largest distance between (x, y) and the true position.
+    pub max_position_error_m: Option<f64>,
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct Report {
     pub world: String,
+    pub test_world: Option<String>,
     pub seed: u64,
-    pub training_frames: usize,
-    pub validation_frames: usize,
+    pub training_data: TrainingData,
     pub epochs: Vec<Epoch>,
     pub best_epoch: usize,
+    /// On the validation data, with the best parameters.
+    pub heading_error_deg: Option<f64>,
+    pub x_rmse_m: Option<f64>,
+    /// Over the whole closed-loop run.
+    pub max_position_error_m: Option<f64>,
+    /// On the independent test set (`test_world`).
+    pub gesture_accuracy: Option<f64>,
+    pub gesture_false_positive_rate: Option<f64>,
+    pub gesture_false_negative_rate: Option<f64>,
     pub missions: usize,
     pub deliveries_requested: usize,
     pub deliveries_correct: usize,
+    /// HORNs that delivered nothing asked for (elsewhere, or in a visit that asked for none).
+    pub deliveries_wrong: usize,
+    /// Missions with every letter delivered and no wrong delivery.
+    pub missions_perfect: usize,
     pub collisions: u32,
+    pub validation: Tracking,
+    pub gestures_validation: GestureScore,
+    pub gestures_test: Option<GestureScore>,
+    pub closed_loop: Tracking,
     pub evaluation: RunMetrics,
 }
 
-/// Runs `main` over `log` once (to its end), returning each trained variable's mean error.
-fn pass(main: fn() -> i32, log: Log) -> std::collections::BTreeMap<String, f64> {
+/// Runs `main` over `log` once (to its end), returning each trained variable's mean error and,
+/// with `estimates`, what each `<-` estimated.
+fn pass(
+    main: fn() -> i32,
+    log: &Log,
+    estimates: bool,
+) -> (BTreeMap<String, f64>, BTreeMap<String, Vec<Estimate>>) {
     learn::take_error_stats();
-    let (end, _) = run_with_robot(Box::new(ReplayRobot::new(log)), main);
+    learn::record_estimates(estimates);
+    let (end, _) = run_with_robot(Box::new(ReplayRobot::new(log.clone())), main);
     if let RunEnd::Panicked(payload) = end {
         std::panic::resume_unwind(payload);
     }
-    learn::take_error_stats()
+    let recorded = learn::take_estimates();
+    learn::record_estimates(false);
+    let errors = learn::take_error_stats()
         .into_iter()
         .filter_map(|(name, s)| Some((name, s.mean()?)))
-        .collect()
+        .collect();
+    (errors, recorded)
 }
 
-fn halves(log: &Log) -> (Log, Log) {
-    let middle = log.frames.len() / 2;
-    let part = |frames: &[_]| Log {
-        world: log.world.clone(),
-        seed: log.seed,
-        frames: frames.to_vec(),
-    };
-    (part(&log.frames[..middle]), part(&log.frames[middle..]))
+/// Keeps only the labels called `names`.
+fn keep_labels(frame: &mut Frame, names: &[&str]) {
+    frame
+        .labels
+        .retain(|name, _| names.contains(&name.as_str()));
+}
+
+/// A joysticked run of the world's missions from home, every `SAMPLE_STRIDE`-th frame kept
+/// (the odometry in between summed), `samples` frames, localization labels only.
+fn localization_run(
+    world: &World,
+    seed: u64,
+    samples: usize,
+    path: &Path,
+) -> Result<Log, RobotError> {
+    let raw = path.with_extension("raw.mcap");
+    record(
+        world.clone(),
+        seed,
+        &raw,
+        Some((samples * SAMPLE_STRIDE) as u64),
+    )?;
+    let log = Log::read(&raw)?;
+    let _ = std::fs::remove_file(&raw);
+    let mut frames: Vec<Frame> = Vec::with_capacity(samples);
+    let (mut rotation, mut transl) = (0.0f64, 0.0f64);
+    for (i, mut frame) in log.frames.into_iter().enumerate() {
+        rotation += f64::from(frame.odometry.rotation);
+        transl += f64::from(frame.odometry.transl);
+        if i % SAMPLE_STRIDE != 0 {
+            continue;
+        }
+        frame.odometry.rotation = rotation as f32;
+        frame.odometry.transl = transl as f32;
+        (rotation, transl) = (0.0, 0.0);
+        frame.index = frames.len() as u64;
+        keep_labels(&mut frame, &LOCALIZATION_LABELS);
+        frames.push(frame);
+    }
+    save(world, seed, frames, path)
+}
+
+/// A gesture session (Section 4.5): the robot stands at home while the carrier comes again
+/// and again showing the four gestures in turn (every visit with other clothes, light,
+/// distance and pose), people walking by; `images` frames, gesture labels only.
+fn gesture_session(
+    world: &World,
+    seed: u64,
+    images: usize,
+    path: &Path,
+) -> Result<Log, RobotError> {
+    let mut session = world.clone();
+    session.rules.home_dwell_s = 0.5;
+    session.missions = (0..images)
+        .map(|i| Mission {
+            wait_s: 1.0,
+            gesture: Gesture::ALL[i % Gesture::ALL.len()],
+            show_s: 2.0,
+        })
+        .collect();
+    let recorded = session.labels.recorded.clone();
+    // Driven by a program that never moves it: the robot stands still.
+    let mut sim = Simulator::new(session.clone(), seed, Driver::Program)?;
+    let mut frames = Vec::with_capacity(images);
+    while frames.len() < images {
+        let mut frame = sim.frame(0, &recorded);
+        keep_labels(&mut frame, &GESTURE_LABELS);
+        frames.push(frame);
+        if !sim.advance() {
+            break;
+        }
+    }
+    save(&session, seed, frames, path)
+}
+
+/// Writes the frames as a log (for Foxglove and replay) and returns them.
+fn save(world: &World, seed: u64, frames: Vec<Frame>, path: &Path) -> Result<Log, RobotError> {
+    let mut writer = LogWriter::create(path, world, seed)?;
+    for frame in &frames {
+        writer.write_frame(frame)?;
+    }
+    writer.finish()?;
+    Ok(Log {
+        world: world.clone(),
+        seed,
+        frames,
+    })
 }
 
 /// Destinations a gesture asks for (Section 4.5): left A, right B, both A then B.
@@ -122,18 +308,168 @@ fn requested(gesture: Gesture) -> &'static [&'static str] {
     }
 }
 
+fn mean(values: impl Iterator<Item = f64>) -> Option<f64> {
+    let (sum, n) = values.fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
+    (n > 0).then(|| sum / n as f64)
+}
+
+/// Heading, x and position errors from what `alpha`, `x` and `y` estimated.
+pub fn tracking(estimates: &BTreeMap<String, Vec<Estimate>>) -> Tracking {
+    let none = Vec::new();
+    let get = |name: &str| estimates.get(name).unwrap_or(&none);
+    let (alpha, x, y) = (get("alpha"), get("x"), get("y"));
+    let heading_error_deg = mean(alpha.iter().map(|e| {
+        let d = (e.estimate - e.target).rem_euclid(PI);
+        d.min(PI - d).to_degrees()
+    }));
+    let rmse = |list: &[Estimate]| {
+        mean(list.iter().map(|e| (e.estimate - e.target).powi(2))).map(|m| m.sqrt() / 100.0)
+    };
+    let max_position_error_m = x
+        .iter()
+        .zip(y)
+        .map(|(x, y)| (x.estimate - x.target).hypot(y.estimate - y.target) / 100.0)
+        .reduce(f64::max);
+    Tracking {
+        frames: alpha.len().max(x.len()),
+        heading_error_deg,
+        x_rmse_m: rmse(x),
+        y_rmse_m: rmse(y),
+        max_position_error_m,
+    }
+}
+
+/// Scores the `gesture_left` and `gesture_right` estimates of the same images.
+pub fn gesture_score(estimates: &BTreeMap<String, Vec<Estimate>>) -> GestureScore {
+    let none = Vec::new();
+    let left = estimates.get("gesture_left").unwrap_or(&none);
+    let right = estimates.get("gesture_right").unwrap_or(&none);
+    let (mut positives, mut correct, mut fp, mut fn_) = (0, 0, 0, 0);
+    for (l, r) in left.iter().zip(right) {
+        let shown = (l.target > 0.5, r.target > 0.5);
+        let seen = (l.estimate > 0.5, r.estimate > 0.5);
+        let (shown_any, seen_any) = (shown.0 || shown.1, seen.0 || seen.1);
+        positives += usize::from(shown_any);
+        correct += usize::from(shown == seen);
+        fp += usize::from(!shown_any && seen_any);
+        fn_ += usize::from(shown_any && !seen_any);
+    }
+    let images = left.len().min(right.len());
+    let rate = |k: usize, n: usize| (n > 0).then(|| k as f64 / n as f64);
+    GestureScore {
+        images,
+        positives,
+        correct,
+        false_positives: fp,
+        false_negatives: fn_,
+        accuracy: rate(correct, images),
+        false_positive_rate: rate(fp, images - positives),
+        false_negative_rate: rate(fn_, positives),
+    }
+}
+
+/// Requested, correct and wrong deliveries, and missions with every letter delivered and no
+/// wrong one.
+pub fn deliveries(m: &RunMetrics) -> (usize, usize, usize, usize) {
+    let (mut requested_n, mut correct, mut perfect) = (0, 0, 0);
+    for (i, mission) in m.missions.iter().enumerate() {
+        let wanted = requested(mission.gesture);
+        let done = wanted
+            .iter()
+            .filter(|place| {
+                m.deliveries
+                    .iter()
+                    .any(|d| d.mission == Some(i) && d.location.as_deref() == Some(**place))
+            })
+            .count();
+        let wrong = m.deliveries.iter().any(|d| {
+            d.mission == Some(i) && !wanted.iter().any(|p| d.location.as_deref() == Some(*p))
+        });
+        requested_n += wanted.len();
+        correct += done;
+        perfect += usize::from(done == wanted.len() && !wrong && mission.closed_s.is_some());
+    }
+    let wrong = m
+        .deliveries
+        .iter()
+        .filter(|d| match d.mission.and_then(|i| m.missions.get(i)) {
+            Some(mission) => !requested(mission.gesture)
+                .iter()
+                .any(|p| d.location.as_deref() == Some(*p)),
+            None => true,
+        })
+        .count();
+    (requested_n, correct, wrong, perfect)
+}
+
+fn progress(max_epochs: usize) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(max_epochs as u64), ProgressDrawTarget::stderr());
+    let style = ProgressStyle::with_template("training {bar:20} epoch {pos}/{len} {msg}")
+        .expect("the template is valid");
+    bar.set_style(style);
+    bar
+}
+
+/// Says `line` above the progress bar, or on stderr when the bar is hidden (not a terminal).
+fn say(bar: &ProgressBar, line: String) {
+    if bar.is_hidden() {
+        eprintln!("{line}");
+    } else {
+        bar.println(line);
+    }
+}
+
+fn merge<T>(mut a: BTreeMap<String, T>, b: BTreeMap<String, T>) -> BTreeMap<String, T> {
+    a.extend(b);
+    a
+}
+
 pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotError> {
     let world = World::load(&p.world)?;
-    eprintln!("recording a joysticked run in {} ...", p.world.display());
-    record(world.clone(), p.seed, &p.log, p.frames)?;
-    let (train, validate) = halves(&Log::read(&p.log)?);
+    let test_world = p.test_world.as_deref().map(World::load).transpose()?;
+    let bar = progress(p.max_epochs);
+    say(
+        &bar,
+        format!("recording labelled data in {} ...", p.world.display()),
+    );
+    let samples_train = p.samples.div_ceil(2);
+    let images_train = (p.images * 115).div_ceil(199);
+    let loc_train = localization_run(
+        &world,
+        p.seed,
+        samples_train,
+        &p.file(".samples-train.mcap"),
+    )?;
+    let loc_valid = localization_run(
+        &world,
+        p.seed + 1000,
+        p.samples - samples_train,
+        &p.file(".samples-valid.mcap"),
+    )?;
+    let gest_train = gesture_session(
+        &world,
+        p.seed + 2000,
+        images_train,
+        &p.file(".images-train.mcap"),
+    )?;
+    let gest_valid = gesture_session(
+        &world,
+        p.seed + 3000,
+        p.images - images_train,
+        &p.file(".images-valid.mcap"),
+    )?;
     let mut epochs: Vec<Epoch> = Vec::new();
-    let mut best = (f64::INFINITY, 0);
+    let mut best = (f64::INFINITY, 0, BTreeMap::new());
     for epoch in 1..=p.max_epochs {
         learn::set_frozen(false);
-        let training = pass(main, train.clone());
+        let training = merge(
+            pass(main, &loc_train, false).0,
+            pass(main, &gest_train, false).0,
+        );
         learn::set_frozen(true);
-        let validation = pass(main, validate.clone());
+        let (v_loc, e_loc) = pass(main, &loc_valid, true);
+        let (v_gest, e_gest) = pass(main, &gest_valid, true);
+        let validation = merge(v_loc, v_gest);
         let first = epochs.first().map_or(&validation, |e| &e.validation);
         let validation_error = validation
             .iter()
@@ -142,10 +478,22 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
                 _ => 1.0,
             })
             .sum();
-        eprintln!("epoch {epoch}: validation error {validation_error:.5}");
+        let errors: Vec<String> = validation
+            .iter()
+            .map(|(name, e)| format!("{name} {e:.4}"))
+            .collect();
+        bar.set_position(epoch as u64);
+        bar.set_message(format!("validation {validation_error:.4}"));
+        say(
+            &bar,
+            format!(
+                "epoch {epoch}: validation error {validation_error:.5} ({})",
+                errors.join(", ")
+            ),
+        );
         if validation_error < best.0 {
-            best = (validation_error, epoch);
-            learn::save_params(&p.params).map_err(|e| RobotError::Config(e.to_string()))?;
+            best = (validation_error, epoch, merge(e_loc, e_gest));
+            learn::save_params(p.params()).map_err(|e| RobotError::Config(e.to_string()))?;
         }
         epochs.push(Epoch {
             epoch,
@@ -157,40 +505,109 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
             break;
         }
     }
-    learn::load_params(&p.params).map_err(|e| RobotError::Config(e.to_string()))?;
+    bar.finish_and_clear();
+    learn::load_params(p.params()).map_err(|e| RobotError::Config(e.to_string()))?;
     learn::set_frozen(true);
+    let gestures_test = match &test_world {
+        Some(w) => {
+            eprintln!("testing the gestures on another day ...");
+            let day2 = gesture_session(
+                w,
+                p.seed + 4000,
+                p.test_images,
+                &p.file(".images-test.mcap"),
+            )?;
+            Some(gesture_score(&pass(main, &day2, true).1))
+        }
+        None => None,
+    };
     eprintln!("running the trained program in closed loop ...");
-    let robot = SimRobot::new(world, p.seed + 1, Driver::Program, None)?;
-    let (_, mut robot) = run_with_robot(Box::new(robot), main);
+    // Learning is frozen, so the labels only let `<-` measure the program's errors.
+    let labels = LOCALIZATION_LABELS.iter().map(|s| s.to_string()).collect();
+    let robot = SimRobot::new(world, p.seed + 1, Driver::Program, None)?.answering(labels);
+    learn::record_estimates(true);
+    let (end, mut robot) = run_with_robot(Box::new(robot), main);
+    let closed = learn::take_estimates();
+    learn::record_estimates(false);
+    if let RunEnd::Panicked(payload) = end {
+        std::panic::resume_unwind(payload);
+    }
     robot.finish()?;
     let evaluation = robot.metrics();
-    let mut deliveries_requested = 0;
-    let mut deliveries_correct = 0;
-    for (i, mission) in evaluation.missions.iter().enumerate() {
-        for place in requested(mission.gesture) {
-            deliveries_requested += 1;
-            let delivered = evaluation
-                .deliveries
-                .iter()
-                .any(|d| d.mission == Some(i) && d.location.as_deref() == Some(place));
-            deliveries_correct += usize::from(delivered);
-        }
-    }
+    let (deliveries_requested, deliveries_correct, deliveries_wrong, missions_perfect) =
+        deliveries(&evaluation);
+    let validation = tracking(&best.2);
+    let closed_loop = tracking(&closed);
     let report = Report {
         world: p.world.display().to_string(),
+        test_world: p.test_world.as_ref().map(|w| w.display().to_string()),
         seed: p.seed,
-        training_frames: train.frames.len(),
-        validation_frames: validate.frames.len(),
+        training_data: TrainingData {
+            labelled_sonar_odometry_samples: loc_train.frames.len() + loc_valid.frames.len(),
+            labelled_images: gest_train.frames.len() + gest_valid.frames.len(),
+            training_samples: loc_train.frames.len(),
+            validation_samples: loc_valid.frames.len(),
+            training_images: gest_train.frames.len(),
+            validation_images: gest_valid.frames.len(),
+        },
         epochs,
         best_epoch: best.1,
+        heading_error_deg: validation.heading_error_deg,
+        x_rmse_m: validation.x_rmse_m,
+        max_position_error_m: closed_loop.max_position_error_m,
+        gesture_accuracy: gestures_test.as_ref().and_then(|g| g.accuracy),
+        gesture_false_positive_rate: gestures_test.as_ref().and_then(|g| g.false_positive_rate),
+        gesture_false_negative_rate: gestures_test.as_ref().and_then(|g| g.false_negative_rate),
         missions: evaluation.missions.len(),
         deliveries_requested,
         deliveries_correct,
+        deliveries_wrong,
+        missions_perfect,
         collisions: evaluation.collisions,
+        validation,
+        gestures_validation: gesture_score(&best.2),
+        gestures_test,
+        closed_loop,
         evaluation,
     };
-    write_report(&p.report, &report)?;
+    write_report(&p.report(), &report)?;
     Ok(report)
+}
+
+/// A figure with its unit, or "n/a" when nothing was measured.
+fn figure(value: Option<f64>, scale: f64, unit: &str) -> String {
+    value.map_or("n/a".into(), |v| format!("{:.2}{unit}", v * scale))
+}
+
+impl Report {
+    /// What the main command prints: the figures of the issue, and where the report is.
+    pub fn summary(&self, path: &Path) -> String {
+        let d = &self.training_data;
+        format!(
+            "trained on {} sonar/odometry samples and {} images for {} epochs (best: {})\n\
+             heading error {} (validation), x RMSE {} (validation), max position error {} (closed loop)\n\
+             gestures on another day: {} correct, {} false positives, {} false negatives\n\
+             {} missions: {} of {} deliveries correct, {} wrong, {} missions perfect, {} collisions\n\
+             report: {}\n",
+            d.labelled_sonar_odometry_samples,
+            d.labelled_images,
+            self.epochs.len(),
+            self.best_epoch,
+            figure(self.heading_error_deg, 1.0, "°"),
+            figure(self.x_rmse_m, 1.0, " m"),
+            figure(self.max_position_error_m, 1.0, " m"),
+            figure(self.gesture_accuracy, 100.0, "%"),
+            figure(self.gesture_false_positive_rate, 100.0, "%"),
+            figure(self.gesture_false_negative_rate, 100.0, "%"),
+            self.missions,
+            self.deliveries_correct,
+            self.deliveries_requested,
+            self.deliveries_wrong,
+            self.missions_perfect,
+            self.collisions,
+            path.display(),
+        )
+    }
 }
 
 fn write_report(path: &Path, report: &Report) -> Result<(), RobotError> {
