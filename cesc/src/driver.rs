@@ -105,11 +105,20 @@ impl Session {
     /// The whole pipeline: Rust source for the program, or `None` with the errors in `diagnostics`.
     pub fn compile(&mut self, options: &Options) -> Option<String> {
         let program = self.check(options)?;
-        let name = self.sources.file(self.entry).name.clone();
-        let file_name = Path::new(&name)
+        Some(self.generate(&program, options))
+    }
+
+    /// Rust source for a program [`Session::check`] gave.
+    pub fn generate(&self, program: &Program, options: &Options) -> String {
+        codegen::generate(program, &self.file_name(), &options.codegen)
+    }
+
+    /// The entry file's name without its directories, as generated code and reports name it.
+    pub fn file_name(&self) -> String {
+        let name = &self.sources.file(self.entry).name;
+        Path::new(name)
             .file_name()
-            .map_or(name.clone(), |n| n.to_string_lossy().into_owned());
-        Some(codegen::generate(&program, &file_name, &options.codegen))
+            .map_or(name.clone(), |n| n.to_string_lossy().into_owned())
     }
 
     pub fn parse(&mut self, options: &Options) -> Option<TranslationUnit> {

@@ -6,6 +6,7 @@
 
 pub mod build;
 pub mod codegen;
+pub mod cost;
 pub mod diagnostic;
 pub mod driver;
 pub mod explain;

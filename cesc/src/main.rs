@@ -31,6 +31,19 @@ enum Command {
         /// What to emit.
         #[arg(long, value_enum, default_value_t = Emit::Rust)]
         emit: Emit,
+        /// Also print the cost report (as `cesc report`) to standard error.
+        #[arg(long)]
+        report: bool,
+        #[command(flatten)]
+        limits: LimitArgs,
+    },
+    /// Print, for each probloop and probabilistic statement, the worst-case number of value
+    /// combinations it enumerates and the memory its distributions need.
+    Report {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
     /// Check FILE and report diagnostics, without generating code.
     Check {
@@ -93,6 +106,31 @@ struct Input {
     define: Vec<String>,
 }
 
+/// The cost report's settings.
+#[derive(Args)]
+struct LimitArgs {
+    /// `prob_dist_resolution` when the program starts (the runtime's default is 10).
+    #[arg(long, value_name = "N", default_value_t = cesc::cost::DEFAULT_RESOLUTION,
+          value_parser = clap::value_parser!(u32).range(1..=1 << 20))]
+    resolution: u32,
+    /// Flag statements that enumerate more combinations than N.
+    #[arg(long, value_name = "N", default_value_t = 100_000)]
+    max_combinations: u64,
+    /// Flag statements whose distributions need more than N KiB.
+    #[arg(long, value_name = "KIB", default_value_t = 1024)]
+    max_memory_kib: u64,
+}
+
+impl LimitArgs {
+    fn limits(&self) -> cesc::cost::Limits {
+        cesc::cost::Limits {
+            resolution: self.resolution,
+            combinations: self.max_combinations as f64,
+            memory_bytes: self.max_memory_kib as f64 * 1024.0,
+        }
+    }
+}
+
 #[derive(Clone, Copy, ValueEnum)]
 enum Emit {
     Tokens,
@@ -117,6 +155,8 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             input,
             output,
             emit,
+            report: with_report,
+            limits,
         } => {
             let (mut session, options) = open(&input)?;
             let text = match emit {
@@ -128,6 +168,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                         .collect(),
                 ),
                 Emit::Ast => session.parse(&options).map(|unit| format!("{unit:#?}\n")),
+                Emit::Rust if with_report => session.check(&options).map(|program| {
+                    eprint!("{}", cost_report(&session, &program, &limits));
+                    session.generate(&program, &options)
+                }),
                 Emit::Rust => session.compile(&options),
             };
             report(&session);
@@ -139,6 +183,16 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                     .map_err(|e| format!("cannot write {}: {e}", path.display()))?,
                 None => print!("{text}"),
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Report { input, limits } => {
+            let (mut session, options) = open(&input)?;
+            let program = session.check(&options);
+            report(&session);
+            let Some(program) = program else {
+                return Ok(ExitCode::from(1));
+            };
+            print!("{}", cost_report(&session, &program, &limits));
             Ok(ExitCode::SUCCESS)
         }
         Command::Check { input } => {
@@ -228,6 +282,13 @@ fn open(input: &Input) -> Result<(Session, Options), String> {
         ..Options::default()
     };
     Ok((session, options))
+}
+
+fn cost_report(session: &Session, program: &cesc::sema::ir::Program, limits: &LimitArgs) -> String {
+    let limits = limits.limits();
+    let costs = cesc::cost::analyse(program, &limits);
+    let source = &session.sources.file(session.entry).text;
+    cesc::cost::render(&costs, source, &session.file_name(), &limits)
 }
 
 fn report(session: &Session) {
