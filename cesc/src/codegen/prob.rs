@@ -413,7 +413,13 @@ impl Gen<'_> {
         for b in &l.ins {
             let dual = name(b.dual);
             let source = self.prob_receiver(&b.place, s);
-            let source = self.unsafe_if(needs_unsafe(&b.place, self.program), source);
+            // Borrowed inside the block: a place behind a raw pointer (`data[k].landmark`)
+            // cannot be moved out of it.
+            let source = if needs_unsafe(&b.place, self.program) {
+                format!("unsafe {{ &{source} }}")
+            } else {
+                source
+            };
             let cells = format!("{dual}_cells{depth}_");
             if let Type::Compound(id) = &b.place.ty {
                 let _ = writeln!(
