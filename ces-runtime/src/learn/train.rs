@@ -4,6 +4,7 @@
 use super::dual::Dual;
 use super::error::LearnError;
 use super::registry;
+use super::trace::Trace;
 use crate::prob::{Compound, ProbFloat, ProbInt, Scalar};
 
 /// A variable that can be trained towards a target of type `Target`. The error is the squared
@@ -132,10 +133,11 @@ impl<S: Scalar> Point for Compound<S> {
 /// the variable's name, and no step while frozen.
 pub fn train_named<Y, T>(name: &str, y: &Y, target: &T) -> Result<(), LearnError>
 where
-    Y: Trainable<T> + Point + ?Sized,
-    T: Point + ?Sized,
+    Y: Trainable<T> + Point + Trace + ?Sized,
+    T: Point + Trace + ?Sized,
 {
     let error = y.error(target)?;
+    super::trace::record(name, y, target);
     ERRORS.with_borrow_mut(|e| {
         let stats = e.entry(name.to_string()).or_default();
         stats.count += 1;

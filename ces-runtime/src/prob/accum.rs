@@ -274,7 +274,8 @@ impl<S: Scalar> Bins<S> {
         self.masses = vec![S::zero(); (last - self.first + 1) as usize];
         let mut put = |k: i64, m: S| {
             let slot = &mut self.masses[(k - self.first) as usize];
-            *slot = slot.clone() + m;
+            // Taken, not cloned: a dual mass's gradient is a long vector.
+            *slot = std::mem::replace(slot, S::zero()) + m;
         };
         for (i, m) in old.into_iter().enumerate() {
             let j = old_first + i as i64;
@@ -404,7 +405,8 @@ impl<S: Scalar> CompoundAccum<S> {
         self.key.clear();
         self.key.extend(point.iter().map(|x| (x + 0.0).to_bits()));
         if let Some(m) = self.cells.get_mut(self.key.as_slice()) {
-            *m = m.clone() + weight;
+            // Taken, not cloned: a dual mass's gradient is a long vector.
+            *m = std::mem::replace(m, S::zero()) + weight;
         } else {
             self.cells.insert(self.key.clone(), weight);
         }

@@ -13,10 +13,12 @@
 //! the world model, the world file, units, the HAL contract and the log schema.
 
 mod backend;
+pub mod ball_eval;
 mod camera;
 mod geom;
 mod log;
 pub mod pipeline;
+pub mod plot;
 mod sim;
 mod sonar;
 mod world;
