@@ -149,10 +149,14 @@ impl SimRobot {
         })
     }
 
-    /// GET_TARGET then answers these labels (the world's `labels.live` otherwise): an
-    /// evaluation with learning frozen lets `<-` measure the program's errors.
+    /// GET_TARGET then answers these labels too: an evaluation with learning frozen lets
+    /// `<-` measure the program's errors.
     pub fn answering(mut self, labels: Vec<String>) -> SimRobot {
-        self.answered = labels;
+        for label in labels {
+            if !self.answered.contains(&label) {
+                self.answered.push(label);
+            }
+        }
         self
     }
 

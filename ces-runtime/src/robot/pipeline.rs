@@ -45,10 +45,6 @@ pub const PAPER_SAMPLES: usize = 317;
 pub const PAPER_IMAGES: usize = 199;
 pub const PAPER_TEST_IMAGES: usize = 138;
 
-/// Localization samples are every second frame of a run (1 s apart, as the paper's 317
-/// measurements in about 3 minutes), so that the two runs cover a whole delivery and return.
-const SAMPLE_STRIDE: usize = 2;
-
 const LOCALIZATION_LABELS: [&str; 4] = ["alpha_target", "theta_target", "x_target", "y_target"];
 const GESTURE_LABELS: [&str; 2] = ["target_left", "target_right"];
 
@@ -83,8 +79,8 @@ impl Pipeline {
             samples: number("CES_SAMPLES", PAPER_SAMPLES as u64)? as usize,
             images: number("CES_IMAGES", PAPER_IMAGES as u64)? as usize,
             test_images: number("CES_TEST_IMAGES", 400)? as usize,
-            max_epochs: number("CES_EPOCHS", 12)? as usize,
-            patience: number("CES_PATIENCE", 3)? as usize,
+            max_epochs: number("CES_EPOCHS", 40)? as usize,
+            patience: number("CES_PATIENCE", 8)? as usize,
             out: var("CES_OUT").unwrap_or_else(|| "robot".into()).into(),
         })
     }
@@ -216,30 +212,37 @@ fn keep_labels(frame: &mut Frame, names: &[&str]) {
         .retain(|name, _| names.contains(&name.as_str()));
 }
 
-/// A joysticked run of the world's missions from home, every `SAMPLE_STRIDE`-th frame kept
-/// (the odometry in between summed), `samples` frames, localization labels only.
+/// A joysticked tour of the whole corridor (Section 4.1: "joy-sticked through the corridor"):
+/// from home, where the carrier asks for A and B, to A, to B and home again, so that every
+/// place and both directions are seen. `samples` frames evenly spaced over the tour are kept
+/// (the odometry in between summed), with localization labels only.
 fn localization_run(
     world: &World,
     seed: u64,
     samples: usize,
     path: &Path,
 ) -> Result<Log, RobotError> {
+    let mut tour = world.clone();
+    tour.missions = vec![Mission {
+        wait_s: 5.0,
+        gesture: Gesture::Both,
+        show_s: 10.0,
+    }];
     let raw = path.with_extension("raw.mcap");
-    record(
-        world.clone(),
-        seed,
-        &raw,
-        Some((samples * SAMPLE_STRIDE) as u64),
-    )?;
+    record(tour.clone(), seed, &raw, None)?;
     let log = Log::read(&raw)?;
     let _ = std::fs::remove_file(&raw);
+    let stride = (log.frames.len() / samples.max(1)).max(1);
     let mut frames: Vec<Frame> = Vec::with_capacity(samples);
     let (mut rotation, mut transl) = (0.0f64, 0.0f64);
     for (i, mut frame) in log.frames.into_iter().enumerate() {
         rotation += f64::from(frame.odometry.rotation);
         transl += f64::from(frame.odometry.transl);
-        if i % SAMPLE_STRIDE != 0 {
+        if i % stride != 0 {
             continue;
+        }
+        if frames.len() == samples {
+            break;
         }
         frame.odometry.rotation = rotation as f32;
         frame.odometry.transl = transl as f32;
@@ -248,7 +251,7 @@ fn localization_run(
         keep_labels(&mut frame, &LOCALIZATION_LABELS);
         frames.push(frame);
     }
-    save(world, seed, frames, path)
+    save(&tour, seed, frames, path)
 }
 
 /// A gesture session (Section 4.5): the robot stands at home while the carrier comes again
@@ -419,9 +422,79 @@ fn say(bar: &ProgressBar, line: String) {
     }
 }
 
-fn merge<T>(mut a: BTreeMap<String, T>, b: BTreeMap<String, T>) -> BTreeMap<String, T> {
-    a.extend(b);
-    a
+/// The epochs, the best one and what the validation runs estimated then.
+struct Training {
+    epochs: Vec<Epoch>,
+    best_epoch: usize,
+    estimates: BTreeMap<String, Vec<Estimate>>,
+}
+
+/// Trains on the `train` logs for epochs, each followed by frozen runs over the `valid` logs,
+/// until `p.patience` epochs bring no better validation error; saves and loads the best
+/// parameters.
+fn train(
+    main: fn() -> i32,
+    p: &Pipeline,
+    bar: &ProgressBar,
+    train: &[&Log],
+    valid: &[&Log],
+) -> Result<Training, RobotError> {
+    let mut epochs: Vec<Epoch> = Vec::new();
+    let mut best = (f64::INFINITY, 0, BTreeMap::new());
+    for epoch in 1..=p.max_epochs {
+        learn::set_frozen(false);
+        let mut training = BTreeMap::new();
+        for log in train {
+            training.extend(pass(main, log, false).0);
+        }
+        learn::set_frozen(true);
+        let (mut validation, mut estimates) = (BTreeMap::new(), BTreeMap::new());
+        for log in valid {
+            let (errors, estimated) = pass(main, log, true);
+            validation.extend(errors);
+            estimates.extend(estimated);
+        }
+        let first = epochs.first().map_or(&validation, |e| &e.validation);
+        let validation_error = validation
+            .iter()
+            .map(|(name, e)| match first.get(name) {
+                Some(f) if *f > 0.0 => e / f,
+                _ => 1.0,
+            })
+            .sum();
+        let errors: Vec<String> = validation
+            .iter()
+            .map(|(name, e)| format!("{name} {e:.4}"))
+            .collect();
+        bar.set_position(epoch as u64);
+        bar.set_message(format!("validation {validation_error:.4}"));
+        say(
+            bar,
+            format!(
+                "epoch {epoch}: validation error {validation_error:.5} ({})",
+                errors.join(", ")
+            ),
+        );
+        if validation_error < best.0 {
+            best = (validation_error, epoch, estimates);
+            learn::save_params(p.params()).map_err(|e| RobotError::Config(e.to_string()))?;
+        }
+        epochs.push(Epoch {
+            epoch,
+            training,
+            validation,
+            validation_error,
+        });
+        if epoch - best.1 >= p.patience {
+            break;
+        }
+    }
+    learn::load_params(p.params()).map_err(|e| RobotError::Config(e.to_string()))?;
+    Ok(Training {
+        epochs,
+        best_epoch: best.1,
+        estimates: best.2,
+    })
 }
 
 pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotError> {
@@ -458,55 +531,17 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
         p.images - images_train,
         &p.file(".images-valid.mcap"),
     )?;
-    let mut epochs: Vec<Epoch> = Vec::new();
-    let mut best = (f64::INFINITY, 0, BTreeMap::new());
-    for epoch in 1..=p.max_epochs {
-        learn::set_frozen(false);
-        let training = merge(
-            pass(main, &loc_train, false).0,
-            pass(main, &gest_train, false).0,
-        );
-        learn::set_frozen(true);
-        let (v_loc, e_loc) = pass(main, &loc_valid, true);
-        let (v_gest, e_gest) = pass(main, &gest_valid, true);
-        let validation = merge(v_loc, v_gest);
-        let first = epochs.first().map_or(&validation, |e| &e.validation);
-        let validation_error = validation
-            .iter()
-            .map(|(name, e)| match first.get(name) {
-                Some(f) if *f > 0.0 => e / f,
-                _ => 1.0,
-            })
-            .sum();
-        let errors: Vec<String> = validation
-            .iter()
-            .map(|(name, e)| format!("{name} {e:.4}"))
-            .collect();
-        bar.set_position(epoch as u64);
-        bar.set_message(format!("validation {validation_error:.4}"));
-        say(
-            &bar,
-            format!(
-                "epoch {epoch}: validation error {validation_error:.5} ({})",
-                errors.join(", ")
-            ),
-        );
-        if validation_error < best.0 {
-            best = (validation_error, epoch, merge(e_loc, e_gest));
-            learn::save_params(p.params()).map_err(|e| RobotError::Config(e.to_string()))?;
-        }
-        epochs.push(Epoch {
-            epoch,
-            training,
-            validation,
-            validation_error,
-        });
-        if epoch - best.1 >= p.patience {
-            break;
-        }
-    }
+    // Every epoch trains on both data sets, so that each approximator's input standardiser
+    // (its first calls while learning) sees the images and scans the program meets in
+    // operation, not only one kind.
+    let training = train(
+        main,
+        p,
+        &bar,
+        &[&loc_train, &gest_train],
+        &[&loc_valid, &gest_valid],
+    )?;
     bar.finish_and_clear();
-    learn::load_params(p.params()).map_err(|e| RobotError::Config(e.to_string()))?;
     learn::set_frozen(true);
     let gestures_test = match &test_world {
         Some(w) => {
@@ -536,7 +571,7 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
     let evaluation = robot.metrics();
     let (deliveries_requested, deliveries_correct, deliveries_wrong, missions_perfect) =
         deliveries(&evaluation);
-    let validation = tracking(&best.2);
+    let validation = tracking(&training.estimates);
     let closed_loop = tracking(&closed);
     let report = Report {
         world: p.world.display().to_string(),
@@ -550,8 +585,8 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
             training_images: gest_train.frames.len(),
             validation_images: gest_valid.frames.len(),
         },
-        epochs,
-        best_epoch: best.1,
+        best_epoch: training.best_epoch,
+        epochs: training.epochs,
         heading_error_deg: validation.heading_error_deg,
         x_rmse_m: validation.x_rmse_m,
         max_position_error_m: closed_loop.max_position_error_m,
@@ -565,7 +600,7 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
         missions_perfect,
         collisions: evaluation.collisions,
         validation,
-        gestures_validation: gesture_score(&best.2),
+        gestures_validation: gesture_score(&training.estimates),
         gestures_test,
         closed_loop,
         evaluation,
