@@ -1,0 +1,51 @@
+//! `ball.report.json`: BaLL (programs/ball.ces) against plain Markov localization
+//! (programs/markov_localization.ces) on held-out episodes, by the protocol of
+//! `ces_runtime::robot::ball_eval`. Configured by the environment (`CES_WORLD`, default the
+//! corridor; `CES_SEED`, `CES_BALL_EPISODES`, `CES_BALL_FRAMES`, `CES_BALL_HELD_OUT`, `CES_OUT`).
+//!
+//! ```sh
+//! cargo run --release -p ces-tests --bin ball_report
+//! ```
+
+use ces_runtime::robot::ball_eval::{evaluate, BallEval};
+
+ces_runtime::include_ces!(ball);
+ces_runtime::include_ces!(markov_localization);
+
+fn main() {
+    if std::env::var_os("CES_WORLD").is_none() {
+        let world = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../programs/worlds/corridor.toml"
+        );
+        // SAFETY: single-threaded here, before anything reads the environment.
+        unsafe { std::env::set_var("CES_WORLD", world) };
+    }
+    let report = BallEval::from_env().and_then(|cfg| {
+        eprintln!(
+            "BaLL and Markov localization on {} (report: {}) ...",
+            cfg.world.display(),
+            cfg.report.display()
+        );
+        evaluate(ball::ces_main, markov_localization::ces_main, &cfg)
+    });
+    match report {
+        Ok(r) => {
+            for (name, m) in [("BaLL", &r.ball), ("Markov localization", &r.baseline)] {
+                println!(
+                    "{name}: mean error {:.1} cm, 95th percentile {:.1} cm over {} held-out records; training {:.1} s, evaluation {:.1} s{}",
+                    m.mean_error_cm,
+                    m.p95_error_cm,
+                    m.evaluated_records,
+                    m.training_s,
+                    m.evaluation_s,
+                    m.fault.as_deref().map_or(String::new(), |f| format!(" (ended by: {f})"))
+                );
+            }
+        }
+        Err(e) => {
+            eprintln!("ball_report: {e}");
+            std::process::exit(1);
+        }
+    }
+}
