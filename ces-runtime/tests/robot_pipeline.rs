@@ -8,7 +8,7 @@ use ces_runtime::learn::{self, Elem, Estimate, FaInput, FaKind, Param};
 use ces_runtime::robot::pipeline::{
     deliveries, gesture_score, run_pipeline, tracking, Pipeline, Report,
 };
-use ces_runtime::robot::{hal, Delivery, Gesture, MissionRecord, Pose, RunMetrics};
+use ces_runtime::robot::{hal, Delivery, Gesture, MissionRecord, Pose, RunMetrics, World};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -57,6 +57,7 @@ fn small(dir: &Path, seed: u64) -> Pipeline {
         samples: 60,
         images: 20,
         test_images: 12,
+        missions: 8,
         max_epochs: 3,
         patience: 2,
         out: dir.join("robot"),
@@ -96,17 +97,25 @@ fn records_trains_with_early_stopping_and_evaluates() {
     assert_eq!(report.gestures_test.as_ref().unwrap().images, 0);
     assert_eq!(report.gesture_accuracy, None);
     assert!(report.closed_loop.frames > 0 && report.closed_loop.heading_error_deg.is_some());
-    // The default world's visits ask for A, nothing, A and B, B.
-    assert_eq!(report.missions, 4);
-    assert_eq!(report.deliveries_requested, 4);
+    // Two runs of the world's four visits make the 8 missions asked for.
+    let world = World::load(&pipeline.world).unwrap();
+    assert_eq!(world.missions.len(), 4);
+    assert_eq!(report.evaluation.len(), 2);
+    let letters = |g: Gesture| usize::from(g.left()) + usize::from(g.right());
+    let per_run = |f: &dyn Fn(Gesture) -> usize| -> usize {
+        world.missions.iter().map(|m| f(m.gesture)).sum()
+    };
+    assert_eq!(report.missions, 8);
+    assert_eq!(report.deliveries_requested, 2 * per_run(&letters));
     assert_eq!(
         (report.deliveries_correct, report.deliveries_wrong),
         (0, 0),
         "a robot that stands still delivers nothing"
     );
     assert_eq!(
-        report.missions_perfect, 1,
-        "only the visit asking for nothing"
+        report.missions_perfect,
+        2 * per_run(&|g| usize::from(letters(g) == 0)),
+        "only the visits asking for nothing"
     );
     let written: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(pipeline.report()).unwrap()).unwrap();

@@ -75,8 +75,9 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         world: Option<PathBuf>,
         /// How a robot program runs: `sim` (closed loop, the default), `record`, `replay`,
-        /// or `pipeline` (record, train with early stopping, evaluate, write a report);
-        /// sets $CES_ROBOT (docs/simulator.md).
+        /// or `pipeline` (record, train with early stopping, evaluate, write a report,
+        /// named after FILE unless $CES_OUT says otherwise); sets $CES_ROBOT
+        /// (docs/simulator.md).
         #[arg(long, value_name = "MODE")]
         robot: Option<String>,
         /// Arguments for the program.
@@ -247,6 +248,16 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             if let Some(mode) = robot {
                 // SAFETY: cesc is single-threaded here, just before it replaces itself.
                 unsafe { std::env::set_var("CES_ROBOT", mode) };
+            }
+            // The training workflow names its files after the program (mail_robot.report.json).
+            let pipeline = std::env::var("CES_ROBOT").is_ok_and(|m| m == "pipeline");
+            if let (true, None, Some(stem)) = (
+                pipeline,
+                std::env::var_os("CES_OUT"),
+                input.file.file_stem(),
+            ) {
+                // SAFETY: cesc is single-threaded here, just before it replaces itself.
+                unsafe { std::env::set_var("CES_OUT", stem) };
             }
             if let Some(world) = world {
                 // SAFETY: cesc is single-threaded here, just before it replaces itself.

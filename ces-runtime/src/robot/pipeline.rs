@@ -32,6 +32,8 @@ pub struct Pipeline {
     pub images: usize,
     /// Images of the independent test set.
     pub test_images: usize,
+    /// Missions the closed-loop evaluation runs at least (whole runs of the world's visits).
+    pub missions: usize,
     pub max_epochs: usize,
     /// Epochs without a better validation error before training stops.
     pub patience: usize,
@@ -51,6 +53,7 @@ const GESTURE_LABELS: [&str; 2] = ["target_left", "target_right"];
 impl Pipeline {
     /// From the environment: `CES_WORLD`, `CES_TEST_WORLD` (default: `NAME_day2.toml` beside
     /// the world if it exists), `CES_SEED`, `CES_SAMPLES`, `CES_IMAGES`, `CES_TEST_IMAGES`,
+    /// `CES_MISSIONS`,
     /// `CES_EPOCHS`, `CES_PATIENCE`, and `CES_OUT` (default `robot`).
     pub fn from_env() -> Result<Pipeline, RobotError> {
         let var = |name: &str| std::env::var(name).ok();
@@ -79,6 +82,7 @@ impl Pipeline {
             samples: number("CES_SAMPLES", PAPER_SAMPLES as u64)? as usize,
             images: number("CES_IMAGES", PAPER_IMAGES as u64)? as usize,
             test_images: number("CES_TEST_IMAGES", 400)? as usize,
+            missions: number("CES_MISSIONS", 20)? as usize,
             max_epochs: number("CES_EPOCHS", 40)? as usize,
             patience: number("CES_PATIENCE", 8)? as usize,
             out: var("CES_OUT").unwrap_or_else(|| "robot".into()).into(),
@@ -173,14 +177,15 @@ pub struct Report {
     pub deliveries_correct: usize,
     /// HORNs that delivered nothing asked for (elsewhere, or in a visit that asked for none).
     pub deliveries_wrong: usize,
-    /// Missions with every letter delivered and no wrong delivery.
+    /// Missions with every letter delivered, no wrong delivery, and the visit closed.
     pub missions_perfect: usize,
     pub collisions: u32,
     pub validation: Tracking,
     pub gestures_validation: GestureScore,
     pub gestures_test: Option<GestureScore>,
     pub closed_loop: Tracking,
-    pub evaluation: RunMetrics,
+    /// Every closed-loop run.
+    pub evaluation: Vec<RunMetrics>,
 }
 
 /// Runs `main` over `log` once (to its end), returning each trained variable's mean error and,
@@ -556,21 +561,46 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
         }
         None => None,
     };
-    eprintln!("running the trained program in closed loop ...");
-    // Learning is frozen, so the labels only let `<-` measure the program's errors.
-    let labels = LOCALIZATION_LABELS.iter().map(|s| s.to_string()).collect();
-    let robot = SimRobot::new(world, p.seed + 1, Driver::Program, None)?.answering(labels);
-    learn::record_estimates(true);
-    let (end, mut robot) = run_with_robot(Box::new(robot), main);
-    let closed = learn::take_estimates();
-    learn::record_estimates(false);
-    if let RunEnd::Panicked(payload) = end {
-        std::panic::resume_unwind(payload);
+    // As the paper's 8 runs: each run starts the program afresh at home and goes through the
+    // world's visits, until at least `p.missions` missions were run.
+    let runs = p.missions.div_ceil(world.missions.len().max(1)).max(1);
+    let labels: Vec<String> = LOCALIZATION_LABELS.iter().map(|s| s.to_string()).collect();
+    let mut evaluation = Vec::with_capacity(runs);
+    let mut closed: BTreeMap<String, Vec<Estimate>> = BTreeMap::new();
+    for run in 0..runs {
+        eprintln!(
+            "running the trained program in closed loop ({} of {runs}) ...",
+            run + 1
+        );
+        // Learning is frozen, so the labels only let `<-` measure the program's errors.
+        let robot = SimRobot::new(
+            world.clone(),
+            p.seed + 1 + run as u64,
+            Driver::Program,
+            None,
+        )?
+        .answering(labels.clone());
+        learn::record_estimates(true);
+        let (end, mut robot) = run_with_robot(Box::new(robot), main);
+        for (name, list) in learn::take_estimates() {
+            closed.entry(name).or_default().extend(list);
+        }
+        learn::record_estimates(false);
+        if let RunEnd::Panicked(payload) = end {
+            std::panic::resume_unwind(payload);
+        }
+        robot.finish()?;
+        evaluation.push(robot.metrics());
     }
-    robot.finish()?;
-    let evaluation = robot.metrics();
-    let (deliveries_requested, deliveries_correct, deliveries_wrong, missions_perfect) =
-        deliveries(&evaluation);
+    let (mut deliveries_requested, mut deliveries_correct) = (0, 0);
+    let (mut deliveries_wrong, mut missions_perfect) = (0, 0);
+    for m in &evaluation {
+        let (requested, correct, wrong, perfect) = deliveries(m);
+        deliveries_requested += requested;
+        deliveries_correct += correct;
+        deliveries_wrong += wrong;
+        missions_perfect += perfect;
+    }
     let validation = tracking(&training.estimates);
     let closed_loop = tracking(&closed);
     let report = Report {
@@ -593,12 +623,12 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
         gesture_accuracy: gestures_test.as_ref().and_then(|g| g.accuracy),
         gesture_false_positive_rate: gestures_test.as_ref().and_then(|g| g.false_positive_rate),
         gesture_false_negative_rate: gestures_test.as_ref().and_then(|g| g.false_negative_rate),
-        missions: evaluation.missions.len(),
+        missions: evaluation.iter().map(|m| m.missions.len()).sum(),
         deliveries_requested,
         deliveries_correct,
         deliveries_wrong,
         missions_perfect,
-        collisions: evaluation.collisions,
+        collisions: evaluation.iter().map(|m| m.collisions).sum(),
         validation,
         gestures_validation: gesture_score(&training.estimates),
         gestures_test,
