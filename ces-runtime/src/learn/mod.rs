@@ -26,7 +26,7 @@ pub use registry::{
     configure, declare, name, params, set, set_params, set_seed, set_standardiser, Elem, FaId,
     FaKind, Param, DEFAULT_CENTRES, DEFAULT_DEGREE, DEFAULT_HIDDEN, STANDARDISE_CALLS,
 };
-pub use trace::{start_trace, take_trace, Trace, TraceEntry, TraceHook};
+pub use trace::{start_trace, take_trace, trace_unlabelled, Trace, TraceEntry, TraceHook};
 pub use train::{
     record_estimates, set_frozen, take_error_stats, take_estimates, train, train_named, train_to,
     ErrorStats, Estimate, Point, Trainable,

@@ -14,7 +14,8 @@ pub struct TraceEntry {
     /// Per dimension of the variable, its distribution as `(value, mass)` pairs sorted by
     /// value (a cell's centre for a density); one pair of mass 1 for a plain number.
     pub marginals: Vec<Vec<(f64, f64)>>,
-    /// Per dimension, the target's (expected) value.
+    /// Per dimension, the target's (expected) value; empty when it had no label
+    /// ([`trace_unlabelled`]).
     pub target: Vec<f64>,
 }
 
@@ -118,12 +119,22 @@ fn expected(pairs: &[(f64, f64)]) -> f64 {
 
 /// Records `name <- target` if tracing is on, then runs the hook.
 pub(super) fn record<Y: Trace + ?Sized, T: Trace + ?Sized>(name: &str, y: &Y, target: &T) {
+    push(name, y, target.marginals().iter().map(|d| expected(d)).collect());
+}
+
+/// `name <- target` where the target had no label this frame (generated code calls this
+/// instead of training): traced with an empty target.
+pub fn trace_unlabelled<Y: Trace + ?Sized>(name: &str, y: &Y) {
+    push(name, y, Vec::new());
+}
+
+fn push<Y: Trace + ?Sized>(name: &str, y: &Y, target: Vec<f64>) {
     let entry = TRACE.with_borrow_mut(|trace| {
         let trace = trace.as_mut()?;
         trace.push(TraceEntry {
             name: name.to_string(),
             marginals: y.marginals(),
-            target: target.marginals().iter().map(|d| expected(d)).collect(),
+            target,
         });
         trace.last().cloned()
     });
@@ -179,5 +190,15 @@ mod tests {
         }
         assert_eq!(seen.get(), 3);
         assert_eq!(take_trace().len(), 3);
+    }
+
+    #[test]
+    fn unlabelled_frames_are_traced_without_a_target() {
+        start_trace(None);
+        trace_unlabelled("x", &Dual::constant(2.0));
+        let trace = take_trace();
+        assert_eq!(trace.len(), 1);
+        assert_eq!(trace[0].marginals, vec![vec![(2.0, 1.0)]]);
+        assert!(trace[0].target.is_empty());
     }
 }

@@ -156,9 +156,12 @@ impl Gen<'_> {
             "learn::train_named({name:?}, &{y}, &{t}).or_fault(SOURCE, {})",
             self.line
         );
-        if let Some(name) = self.hal_target(target, scope) {
-            // No label this frame (a replayed log without one, or a live run): no step.
-            train = format!("if robot::hal::labelled({name:?}) {{ {train}; }}");
+        if let Some(target) = self.hal_target(target, scope) {
+            // No label this frame (a replayed log without one, or a live run): no step, but
+            // the trace still sees the variable, so that its frames stay in step with a log.
+            train = format!(
+                "if robot::hal::labelled({target:?}) {{ {train}; }} else {{ learn::trace_unlabelled({name:?}, &{y}); }}"
+            );
         }
         if prelude.is_empty() {
             let _ = writeln!(out, "{train};");
