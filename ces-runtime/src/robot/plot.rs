@@ -479,6 +479,65 @@ mod tests {
     }
 
     #[test]
+    fn a_run_s_figures_from_its_trace_and_log() {
+        let dir = tempfile::tempdir().unwrap();
+        let world = super::super::World::load(Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../programs/worlds/corridor.toml"
+        )))
+        .unwrap();
+        let path = dir.path().join("run.mcap");
+        super::super::record(world, 0, &path, Some(30)).unwrap();
+        let log = Log::read(&path).unwrap();
+        // One entry per frame for x (labelled every second frame) and y (a compound-free 1-D).
+        let trace: Vec<TraceEntry> = log
+            .frames
+            .iter()
+            .enumerate()
+            .flat_map(|(i, f)| {
+                let x = TraceEntry {
+                    name: "x".into(),
+                    marginals: vec![vec![(f.truth.x - 5.0, 0.5), (f.truth.x + 5.0, 0.5)]],
+                    target: if i % 2 == 0 {
+                        vec![f.truth.x]
+                    } else {
+                        Vec::new()
+                    },
+                };
+                let y = TraceEntry {
+                    name: "y".into(),
+                    marginals: vec![vec![(f.truth.y, 1.0)]],
+                    target: vec![f.truth.y],
+                };
+                [x, y]
+            })
+            .collect();
+        let out = dir.path().join("figures");
+        let written = write_figures(&out, &trace, &log).unwrap();
+        let names: Vec<String> = written
+            .iter()
+            .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "belief_x.png",
+                "belief_y.png",
+                "trajectory.png",
+                "delivery.png"
+            ]
+        );
+        for p in &written {
+            let (w, h, _) = png(p);
+            assert!(w > 20 && h > 20, "{} is {w}x{h}", p.display());
+        }
+        // A log without a HORN: the delivery figure covers every frame.
+        let csv = std::fs::read_to_string(out.join("delivery.csv")).unwrap();
+        assert_eq!(csv.lines().count(), 1 + log.frames.len());
+        assert!(csv.starts_with("x_cm,y_cm,theta_rad,trans_cm_s,rot_rad_s,x (expected),x (label)"));
+    }
+
+    #[test]
     fn series_draws_a_panel_per_series_and_writes_the_numbers() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("s.png");
