@@ -379,3 +379,25 @@ fn compounds() {
     .unwrap();
     assert!((mixed.mean(1) - (1.5 + 7.0) / 2.0).abs() < 1e-12);
 }
+
+/// A compound made from the same points is the same to the bit, whatever order the hash maps
+/// inside the accumulator visit their cells in (they are seeded afresh for each map): masses
+/// summed in another order differ in the last bits, and a seeded run must repeat exactly.
+#[test]
+fn compounds_do_not_depend_on_hash_order() {
+    use ces_runtime::prob::DimKind::{Float, Int};
+    let build = || {
+        let mut acc = CompoundAccum::new(&[Float, Int]);
+        for i in 0..2000 {
+            let x = (i as f64 * 0.618_033_988_7).fract();
+            acc.add(&[x, (i % 7) as f64], 0.1 + (i % 13) as f64 * 0.37);
+        }
+        let c = acc.finish(true).unwrap();
+        let shifted = c.bayes(&c).unwrap();
+        (c, shifted)
+    };
+    let first = build();
+    for _ in 0..20 {
+        assert_eq!(build(), first);
+    }
+}

@@ -423,8 +423,9 @@ impl<S: Scalar> CompoundAccum<S> {
         if self.cells.is_empty() {
             return Err(Fault::EmptyResult);
         }
-        let cells: Vec<(Vec<f64>, S)> = self
-            .cells
+        let mut keyed: Vec<(Vec<u64>, S)> = self.cells.into_iter().collect();
+        keyed.sort_by(|a, b| a.0.cmp(&b.0));
+        let cells: Vec<(Vec<f64>, S)> = keyed
             .into_iter()
             .map(|(key, m)| (key.into_iter().map(f64::from_bits).collect(), m))
             .collect();

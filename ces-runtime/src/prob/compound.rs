@@ -247,7 +247,9 @@ impl<S: Scalar> Compound<S> {
             }
             cells = coarser;
         }
-        let total = atoms::total(cells.values())?;
+        let mut cells: Vec<(Key, S)> = cells.into_iter().collect();
+        cells.sort_by(|a, b| a.0.cmp(&b.0));
+        let total = atoms::total(cells.iter().map(|(_, m)| m))?;
         let mut entries: Vec<(Vec<f64>, S)> = cells
             .into_iter()
             .map(|(key, m)| {
