@@ -119,7 +119,11 @@ fn expected(pairs: &[(f64, f64)]) -> f64 {
 
 /// Records `name <- target` if tracing is on, then runs the hook.
 pub(super) fn record<Y: Trace + ?Sized, T: Trace + ?Sized>(name: &str, y: &Y, target: &T) {
-    push(name, y, target.marginals().iter().map(|d| expected(d)).collect());
+    push(
+        name,
+        y,
+        target.marginals().iter().map(|d| expected(d)).collect(),
+    );
 }
 
 /// `name <- target` where the target had no label this frame (generated code calls this
