@@ -548,6 +548,13 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
     )?;
     bar.finish_and_clear();
     learn::set_frozen(true);
+    // The paper's Figures 4-8 for the validation tour, with the trained parameters.
+    learn::start_trace(None);
+    pass(main, &loc_valid, false);
+    let figures = p.file(".figures");
+    super::plot::write_figures(&figures, &learn::take_trace(), &loc_valid)
+        .map_err(|e| RobotError::Config(e.to_string()))?;
+    eprintln!("figures of the validation tour: {}", figures.display());
     let gestures_test = match &test_world {
         Some(w) => {
             eprintln!("testing the gestures on another day ...");
