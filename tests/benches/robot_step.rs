@@ -10,9 +10,9 @@
 //! docs/benchmarks.md has the figures and how to read them.
 
 use ces_runtime::learn;
+use ces_runtime::robot::ball_eval::DatasetRobot;
 use ces_runtime::robot::{
-    self, end_of_run, Dataset, Driver, Odometry, Robot, RobotError, RunEnd, RunMetrics, SimRobot,
-    Simulator, World, IMAGE_LEN, SONAR_COUNT,
+    self, end_of_run, Dataset, Driver, Robot, RunEnd, SimRobot, Simulator, World,
 };
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::Path;
@@ -28,38 +28,6 @@ fn world() -> World {
         "/../programs/worlds/corridor.toml"
     )))
     .expect("the default world loads")
-}
-
-/// LOAD_DATA's data set and nothing else.
-struct Data(Dataset);
-
-impl Robot for Data {
-    fn get_sonar(&mut self, _: &mut [f32; SONAR_COUNT]) {
-        end_of_run()
-    }
-    fn get_odom(&mut self) -> Odometry {
-        end_of_run()
-    }
-    fn get_image(&mut self, _: &mut [f32; IMAGE_LEN]) {
-        end_of_run()
-    }
-    fn get_target(&mut self, _: &str) -> Option<f64> {
-        None
-    }
-    fn set_vel(&mut self, _: f64, _: f64) {}
-    fn horn(&mut self) {}
-    fn get_button(&mut self) -> bool {
-        end_of_run()
-    }
-    fn load_data(&mut self) -> Dataset {
-        self.0.clone()
-    }
-    fn metrics(&self) -> RunMetrics {
-        unreachable!("not asked for")
-    }
-    fn finish(&mut self) -> Result<(), RobotError> {
-        Ok(())
-    }
 }
 
 /// Training records of the BaLL benchmark (3 episodes of 20 frames: a map of 40 other-episode
@@ -94,7 +62,7 @@ fn timed_run(main: fn() -> i32, data: Dataset, steps: usize) -> Duration {
         }
     })));
     let start = Instant::now();
-    let (end, _) = robot::run_with_robot(Box::new(Data(data)), main);
+    let (end, _) = robot::run_with_robot(Box::new(DatasetRobot(data)), main);
     let took = start.elapsed();
     assert!(
         matches!(end, RunEnd::EndOfRun),

@@ -121,7 +121,7 @@ pub struct BallReport {
 }
 
 /// LOAD_DATA's data set and nothing else: a program that reads a sensor ends its run.
-struct DatasetRobot(Dataset);
+pub struct DatasetRobot(pub Dataset);
 
 impl Robot for DatasetRobot {
     fn get_sonar(&mut self, _scan: &mut [f32; SONAR_COUNT]) {
@@ -132,9 +132,6 @@ impl Robot for DatasetRobot {
     }
     fn get_image(&mut self, _image: &mut [f32; IMAGE_LEN]) {
         end_of_run()
-    }
-    fn get_target(&mut self, _name: &str) -> Option<f64> {
-        None
     }
     fn set_vel(&mut self, _trans: f64, _rot: f64) {}
     fn horn(&mut self) {}
@@ -154,9 +151,6 @@ impl Robot for DatasetRobot {
             deliveries: Vec::new(),
             missions: Vec::new(),
         }
-    }
-    fn finish(&mut self) -> Result<(), RobotError> {
-        Ok(())
     }
 }
 

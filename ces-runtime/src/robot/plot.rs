@@ -37,6 +37,21 @@ const COLUMN_PX: usize = 3;
 const BELIEF_ROWS: usize = 120;
 const MARGIN: i32 = 10;
 
+/// A white `w` × `h` picture at `path`, inside a margin.
+fn canvas(
+    path: &Path,
+    w: usize,
+    h: usize,
+) -> Result<DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>, PlotError> {
+    let size = (
+        (w as i32 + 2 * MARGIN) as u32,
+        (h as i32 + 2 * MARGIN) as u32,
+    );
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    drawn(root.fill(&WHITE))?;
+    Ok(root.margin(MARGIN, MARGIN, MARGIN, MARGIN))
+}
+
 /// The smallest and largest finite value of `values`, widened when they coincide.
 fn span(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (lo, hi) = values
@@ -79,13 +94,7 @@ pub fn belief_over_time(
     .ok_or_else(|| PlotError(format!("{}: nothing to draw", path.display())))?;
     let steps = columns.len().max(labels.len());
     let (w, h) = (steps * COLUMN_PX, BELIEF_ROWS * 2);
-    let size = (
-        (w as i32 + 2 * MARGIN) as u32,
-        (h as i32 + 2 * MARGIN) as u32,
-    );
-    let root = BitMapBackend::new(path, size).into_drawing_area();
-    drawn(root.fill(&WHITE))?;
-    let area = root.margin(MARGIN, MARGIN, MARGIN, MARGIN);
+    let area = canvas(path, w, h)?;
     for (t, column) in columns.iter().enumerate() {
         let mut bins = [0.0f64; BELIEF_ROWS];
         for &(v, m) in column {
@@ -125,7 +134,7 @@ pub fn belief_over_time(
         [(0, 0), (w as i32 - 1, h as i32 - 1)],
         BLACK.stroke_width(1),
     )))?;
-    drawn(root.present())
+    drawn(area.present())
 }
 
 /// Figure 7: the path `poses` (x, y in cm; black) with the sonar returns `returns` (grey dots)
@@ -145,13 +154,7 @@ pub fn trajectory(
     let scale = 900.0 / (xs.1 - xs.0).max(ys.1 - ys.0);
     let w = (((xs.1 - xs.0) * scale) as usize).max(120);
     let h = (((ys.1 - ys.0) * scale) as usize).max(120);
-    let size = (
-        (w as i32 + 2 * MARGIN) as u32,
-        (h as i32 + 2 * MARGIN) as u32,
-    );
-    let root = BitMapBackend::new(path, size).into_drawing_area();
-    drawn(root.fill(&WHITE))?;
-    let area = root.margin(MARGIN, MARGIN, MARGIN, MARGIN);
+    let area = canvas(path, w, h)?;
     let px = |&(x, y): &(f64, f64)| (to_px(x, xs, w, false), to_px(y, ys, h, true));
     for p in returns {
         drawn(area.draw(&Circle::new(px(p), 1, RGBColor(150, 150, 150).filled())))?;
@@ -166,7 +169,7 @@ pub fn trajectory(
         [(0, 0), (w as i32 - 1, h as i32 - 1)],
         BLACK.stroke_width(1),
     )))?;
-    drawn(root.present())
+    drawn(area.present())
 }
 
 /// Height of one panel of [`series`].
@@ -183,13 +186,7 @@ pub fn series(path: &Path, named: &[(String, Vec<f64>)]) -> Result<(), PlotError
     }
     let w = (steps * COLUMN_PX).max(200);
     let h = named.len() * PANEL_PX;
-    let size = (
-        (w as i32 + 2 * MARGIN) as u32,
-        (h as i32 + 2 * MARGIN) as u32,
-    );
-    let root = BitMapBackend::new(path, size).into_drawing_area();
-    drawn(root.fill(&WHITE))?;
-    let area = root.margin(MARGIN, MARGIN, MARGIN, MARGIN);
+    let area = canvas(path, w, h)?;
     let x = |t: usize| to_px(t as f64, (0.0, (steps - 1).max(1) as f64), w, false);
     for (i, (_, values)) in named.iter().enumerate() {
         let top = (i * PANEL_PX) as i32;
@@ -215,7 +212,7 @@ pub fn series(path: &Path, named: &[(String, Vec<f64>)]) -> Result<(), PlotError
             drawn(area.draw(&PathElement::new(line, BLACK.stroke_width(1))))?;
         }
     }
-    drawn(root.present())?;
+    drawn(area.present())?;
     let mut csv = named
         .iter()
         .map(|(n, _)| n.replace(',', ";"))
