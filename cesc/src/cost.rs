@@ -17,6 +17,9 @@ use std::fmt::Write;
 
 /// The runtime's default `prob_dist_resolution`.
 pub const DEFAULT_RESOLUTION: u32 = 10;
+/// The default flags: what a control cycle of about a millisecond can afford.
+pub const DEFAULT_MAX_COMBINATIONS: u64 = 100_000;
+pub const DEFAULT_MAX_MEMORY_KIB: u64 = 1024;
 const MAX_INT_VALUES: f64 = (1u64 << 24) as f64;
 const COMPOUND_BUDGET: f64 = (1u64 << 20) as f64;
 /// Bytes of one entry: a value and its mass, both 8 bytes (a compound cell: 8 per dimension
@@ -38,8 +41,8 @@ impl Default for Limits {
     fn default() -> Limits {
         Limits {
             resolution: DEFAULT_RESOLUTION,
-            combinations: 1e5,
-            memory_bytes: 1024.0 * 1024.0,
+            combinations: DEFAULT_MAX_COMBINATIONS as f64,
+            memory_bytes: DEFAULT_MAX_MEMORY_KIB as f64 * 1024.0,
         }
     }
 }
@@ -501,12 +504,8 @@ impl Analysis<'_> {
     fn expr(&mut self, e: &Expr) -> Option<Size> {
         use ExprKind::*;
         match &e.kind {
-            Local(_) | Index(..) if e.ty.is_probabilistic() => self.read(e),
-            Global(_) | Member(..) | Deref(_) if e.ty.is_probabilistic() => {
-                for c in e.children() {
-                    self.expr(c);
-                }
-                self.limit(&e.ty)
+            Local(_) | Index(..) | Global(_) | Member(..) | Deref(_) if e.ty.is_probabilistic() => {
+                self.read(e)
             }
             ProbConst(c) => {
                 for operand in e.children() {

@@ -115,10 +115,10 @@ struct LimitArgs {
           value_parser = clap::value_parser!(u32).range(1..=1 << 20))]
     resolution: u32,
     /// Flag statements that enumerate more combinations than N.
-    #[arg(long, value_name = "N", default_value_t = 100_000)]
+    #[arg(long, value_name = "N", default_value_t = cesc::cost::DEFAULT_MAX_COMBINATIONS)]
     max_combinations: u64,
     /// Flag statements whose distributions need more than N KiB.
-    #[arg(long, value_name = "KIB", default_value_t = 1024)]
+    #[arg(long, value_name = "KIB", default_value_t = cesc::cost::DEFAULT_MAX_MEMORY_KIB)]
     max_memory_kib: u64,
 }
 

@@ -119,28 +119,29 @@ fn expected(pairs: &[(f64, f64)]) -> f64 {
 
 /// Records `name <- target` if tracing is on, then runs the hook.
 pub(super) fn record<Y: Trace + ?Sized, T: Trace + ?Sized>(name: &str, y: &Y, target: &T) {
-    push(
-        name,
-        y,
-        target.marginals().iter().map(|d| expected(d)).collect(),
-    );
+    push(name, y, || {
+        target.marginals().iter().map(|d| expected(d)).collect()
+    });
 }
 
 /// `name <- target` where the target had no label this frame (generated code calls this
 /// instead of training): traced with an empty target.
 pub fn trace_unlabelled<Y: Trace + ?Sized>(name: &str, y: &Y) {
-    push(name, y, Vec::new());
+    push(name, y, Vec::new);
 }
 
-fn push<Y: Trace + ?Sized>(name: &str, y: &Y, target: Vec<f64>) {
+/// Every `<-` passes here: with tracing off it does nothing, not even compute the target.
+fn push<Y: Trace + ?Sized>(name: &str, y: &Y, target: impl FnOnce() -> Vec<f64>) {
     let entry = TRACE.with_borrow_mut(|trace| {
         let trace = trace.as_mut()?;
         trace.push(TraceEntry {
             name: name.to_string(),
             marginals: y.marginals(),
-            target,
+            target: target(),
         });
-        trace.last().cloned()
+        // Only a hook needs a copy of the entry.
+        let hooked = HOOK.with_borrow(Option::is_some);
+        trace.last().filter(|_| hooked).cloned()
     });
     let Some(entry) = entry else { return };
     // Out of its slot while it runs: a hook that unwinds leaves no borrow behind.
