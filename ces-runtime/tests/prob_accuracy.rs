@@ -234,8 +234,7 @@ fn sum_of_two_uniforms() {
     assert!(worst[1] < worst[0] && worst[2] < worst[1]);
 
     // Uniforms of different widths: U(0,1) + U(-1,2) has mean 1, variance 1/12 + 9/12. The
-    // finer operand is rebinned onto the coarser cells; its last, partly filled cell is spread
-    // over a whole coarse cell, which biases the mean by about 1/n².
+    // finer operand is rebinned onto the coarser cells (its mean kept).
     check(
         &Case {
             name: "U(0,1) + U(-1,2)",
@@ -243,9 +242,36 @@ fn sum_of_two_uniforms() {
             variance: 10.0 / 12.0,
             build: || uniform(0.0, 1.0).add(&uniform(-1.0, 2.0)).unwrap(),
         },
-        [1.1e-2, 1.1e-4, 1.1e-6],
+        [1e-12; 3],
         [3.5e-2, 3.5e-4, 3.5e-6],
     );
+}
+
+/// A dead-reckoning filter adds a small motion to a wide belief every step (Table 3's
+/// `y = y + prob_transl * sin(theta)`). Binning the small summand onto the belief's cells used
+/// to move its mass to a cell centre (a summand within one cell became half a cell) and to
+/// add a cell's spread per step, so that the belief ran ahead and blew up.
+#[test]
+fn small_steps_keep_the_mean_and_do_not_diffuse() {
+    // A summand narrower than a cell: 0.935 on average, not the coarse cell's centre.
+    let belief = uniform(1300.0, 1500.0);
+    let step = normal(0.935, 1e-4);
+    let sum = belief.add(&step).unwrap();
+    assert!((sum.mean() - 1400.935).abs() < 1e-9, "{}", sum.mean());
+    assert!((sum.variance() - belief.variance()).abs() < 1e-3);
+    // A finer summand wider than a cell: its rebinned mean stays 7.75.
+    let sum = uniform(0.0, 100.0).add(&uniform(0.5, 15.0)).unwrap();
+    assert!((sum.mean() - 57.75).abs() < 1e-9, "{}", sum.mean());
+    // 300 steps of 10 ± 0.3 on a belief of s.d. 10: the s.d. should reach √(100 + 300·0.09)
+    // = 11.3 and the mean 3300.
+    let mut y = normal(300.0, 100.0);
+    let step = normal(10.0, 0.09);
+    for _ in 0..300 {
+        y = y.add(&step).unwrap().trunc(0.01).unwrap();
+    }
+    assert!((y.mean() - 3300.0).abs() < 0.5, "mean {}", y.mean());
+    let sd = y.variance().sqrt();
+    assert!((9.0..14.0).contains(&sd), "s.d. {sd}");
 }
 
 #[test]

@@ -169,9 +169,25 @@ fn shifted_mixture<S: Scalar>(x: &ProbFloat<S>, y: &ProbFloat<S>) -> Result<Prob
 }
 
 /// The sum of two piecewise-uniform densities, exactly per cell: both on cells of the coarser
-/// width `w`, the masses convolved; each convolved mass `c_k` is a triangle over two cells, so
-/// result cell `m` receives `(c_{m-1} + c_m) / 2`.
+/// width `w` (the finer one rebinned, its mean kept), the masses convolved; each convolved
+/// mass `c_k` is a triangle over two cells, so result cell `m` receives `(c_{m-1} + c_m) / 2`.
+///
+/// A summand whose whole range is narrower than the other's cells is not binned: binned, it
+/// would fill a whole cell, and a filter adding a small motion to its belief every step would
+/// diffuse by a cell's spread each time (and its cells widen with the spread, so the belief
+/// blows up). The other is shifted by its mean instead and the summand's variance added by a
+/// three-point kernel on the other's cells.
 fn sum_of_densities<S: Scalar>(x: &ProbFloat<S>, y: &ProbFloat<S>) -> Result<ProbFloat<S>, Fault> {
+    let span = |d: &ProbFloat<S>| {
+        let (lo, hi) = d.range();
+        hi - lo
+    };
+    if span(y) <= x.cell_width() {
+        return shifted_and_spread(x, y);
+    }
+    if span(x) <= y.cell_width() {
+        return shifted_and_spread(y, x);
+    }
     let width = x.cell_width().max(y.cell_width());
     let a = x.rebinned(width)?;
     let b = y.rebinned(width)?;
@@ -190,4 +206,29 @@ fn sum_of_densities<S: Scalar>(x: &ProbFloat<S>, y: &ProbFloat<S>) -> Result<Pro
         first: 0,
         masses,
     })
+}
+
+/// `wide + narrow` for a `narrow` density within one of `wide`'s cells: `wide` shifted by the
+/// mean of `narrow`, each cell then giving `ε` of its mass to either neighbour, with the
+/// kernel's variance `2εw²` that of `narrow`. The support is not widened (mass that would
+/// leave an end cell stays in it), so that small steps do not add cells.
+fn shifted_and_spread<S: Scalar>(
+    wide: &ProbFloat<S>,
+    narrow: &ProbFloat<S>,
+) -> Result<ProbFloat<S>, Fault> {
+    let shift = narrow.mean().value();
+    let mut dense = wide.affine(|v| v + shift, 1.0)?.to_dense();
+    let w = dense.grid.width;
+    let epsilon = S::from_f64(narrow.variance().value() / (2.0 * w * w));
+    let old = dense.masses.clone();
+    for (k, m) in dense.masses.iter_mut().enumerate() {
+        let mut moved = S::zero();
+        for j in [k.wrapping_sub(1), k + 1] {
+            if let Some(beside) = old.get(j) {
+                moved = moved + epsilon.clone() * (beside.clone() - old[k].clone());
+            }
+        }
+        *m = old[k].clone() + moved;
+    }
+    ProbFloat::from_dense(dense)
 }

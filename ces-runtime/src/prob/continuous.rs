@@ -403,6 +403,18 @@ impl<S: Scalar> ProbFloat<S> {
         }
         let mut dense = Dense::zeros(grid, 0, span as i64);
         self.spread_onto(&S::one(), &mut dense);
+        // Spreading onto coarser cells moves the mass to their centres, which can move the
+        // mean by up to half a cell (all of a distribution narrower than a cell lands on one
+        // centre): in a sum that bias adds up, step after step. The grid is shifted so that
+        // the mean stays the same.
+        let (mut moment, mut total) = (0.0, 0.0);
+        for (k, m) in dense.masses.iter().enumerate() {
+            moment += dense.grid.centre(dense.first + k as i64) * m.value();
+            total += m.value();
+        }
+        if total > 0.0 {
+            dense.grid.origin += self.mean().value() - moment / total;
+        }
         Ok(dense)
     }
 
