@@ -350,3 +350,41 @@ fn momentum_step_and_gradient_bounds() {
     assert_eq!(train(&blown), Err(LearnError::NotFinite));
     assert_eq!(params(fa).unwrap(), p4);
 }
+
+/// Under `Credit::FirstTeacher` an approximator learns only from the first trained variable
+/// whose error depended on it: `u` depends on `a`, `v` on `a` and `b`; `v`'s steps move `b`
+/// and leave `a` to `u`. Under `Credit::All` (the language's `<-`) they move both.
+#[test]
+fn first_teacher_credit_leaves_an_approximator_to_its_first_teacher() {
+    let run = |credit: Credit| {
+        std::thread::spawn(move || {
+            let (a, b) = (declare("a"), declare("b"));
+            for fa in [a, b] {
+                configure(fa, FaKind::Linear, 1, Elem::Float, 1, Elem::Float, &[]).unwrap();
+            }
+            set_credit(credit);
+            let before = params(a).unwrap();
+            let ya = eval_floats(a, &FaInput::Floats(&one(0.5))).unwrap();
+            train_named("u", &ya[..], &[ya[0].value() + 0.1][..]).unwrap();
+            let after_u = params(a).unwrap();
+            let yb = eval_floats(b, &FaInput::Floats(&one(0.5))).unwrap();
+            let v = ya[0].clone() + yb[0].clone();
+            train_named("v", &v, &0.0).unwrap();
+            let moved_a = params(a).unwrap() != after_u;
+            (before != after_u, moved_a, teachers())
+        })
+        .join()
+        .unwrap()
+    };
+    let (u_moved_a, v_moved_a, teachers) = run(Credit::FirstTeacher);
+    assert!(u_moved_a, "u teaches a");
+    assert!(!v_moved_a, "v must not move u's approximator");
+    assert_eq!(teachers.get("a").map(String::as_str), Some("u"));
+    assert_eq!(teachers.get("b").map(String::as_str), Some("v"));
+    let (_, v_moved_a, teachers) = run(Credit::All);
+    assert!(
+        v_moved_a,
+        "under All every contributing approximator learns"
+    );
+    assert!(teachers.is_empty());
+}

@@ -4,7 +4,7 @@
 //! figures are computed from what the program estimated, and the same seed gives the same
 //! report.
 
-use ces_runtime::learn::{self, Elem, Estimate, FaInput, FaKind, Param};
+use ces_runtime::learn::{self, Credit, Elem, Estimate, FaInput, FaKind, Param};
 use ces_runtime::robot::pipeline::{
     deliveries, gesture_score, run_pipeline, tracking, Pipeline, Report,
 };
@@ -60,6 +60,7 @@ fn small(dir: &Path, seed: u64) -> Pipeline {
         missions: 8,
         max_epochs: 3,
         patience: 2,
+        credit: Credit::FirstTeacher,
         out: dir.join("robot"),
     }
 }

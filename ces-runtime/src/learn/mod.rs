@@ -23,11 +23,11 @@ pub use error::LearnError;
 pub use eval::{eval_compound, eval_floats, eval_prob_float, eval_prob_int, FaInput};
 pub use persist::{load_params, save_params};
 pub use registry::{
-    configure, declare, name, params, set, set_params, set_seed, set_standardiser, Elem, FaId,
-    FaKind, Param, DEFAULT_CENTRES, DEFAULT_DEGREE, DEFAULT_HIDDEN, STANDARDISE_CALLS,
+    approximators, configure, declare, name, params, set, set_params, set_seed, set_standardiser,
+    Elem, FaId, FaKind, Param, DEFAULT_CENTRES, DEFAULT_DEGREE, DEFAULT_HIDDEN, STANDARDISE_CALLS,
 };
 pub use trace::{start_trace, take_trace, trace_unlabelled, Trace, TraceEntry, TraceHook};
 pub use train::{
-    record_estimates, set_frozen, take_error_stats, take_estimates, train, train_named, train_to,
-    ErrorStats, Estimate, Point, Trainable,
+    record_estimates, set_credit, set_frozen, take_error_stats, take_estimates, teachers, train,
+    train_named, train_to, Credit, ErrorStats, Estimate, Point, Trainable,
 };

@@ -402,6 +402,17 @@ pub fn declare(name: &str) -> FaId {
     })
 }
 
+/// The names of every configured approximator.
+pub fn approximators() -> Vec<String> {
+    with(|r| {
+        r.fas
+            .iter()
+            .filter(|a| a.config.is_some())
+            .map(|a| a.name.clone())
+            .collect()
+    })
+}
+
 /// The name `fa` was declared with.
 pub fn name(fa: FaId) -> String {
     with(|r| r.get(fa).name.clone())

@@ -37,9 +37,27 @@ impl ErrorStats {
     }
 }
 
+/// Which approximators a `name <- target` statement may change.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Credit {
+    /// Every approximator its error depends on: the language's `<-`.
+    #[default]
+    All,
+    /// Only the approximators whose teacher it is: an approximator is taught by the first
+    /// trained variable whose error depended on it (the first `<-` to step it). This is how
+    /// the paper taught its mail robot, in the order it wrote the program: the corridor angle
+    /// first (Section 4.1), then x and y on top of a trained heading (4.3). With `All` the
+    /// error of y, in cm², would also retrain the heading network through θ.
+    FirstTeacher,
+}
+
 thread_local! {
     /// Evaluation: `<-` measures its error but takes no step.
     static FROZEN: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    static CREDIT: std::cell::Cell<Credit> = const { std::cell::Cell::new(Credit::All) };
+    /// Under `Credit::FirstTeacher`: approximator name -> the variable teaching it.
+    static TEACHERS: std::cell::RefCell<std::collections::HashMap<String, String>> =
+        Default::default();
     static ERRORS: std::cell::RefCell<std::collections::BTreeMap<String, ErrorStats>> =
         Default::default();
     static ESTIMATES: std::cell::RefCell<
@@ -51,6 +69,18 @@ thread_local! {
 /// with the program unchanged.
 pub fn set_frozen(frozen: bool) {
     FROZEN.set(frozen);
+}
+
+/// Sets how `<-` statements share the approximators (for a training workflow); forgets the
+/// teachers found so far.
+pub fn set_credit(credit: Credit) {
+    CREDIT.set(credit);
+    TEACHERS.take();
+}
+
+/// Under [`Credit::FirstTeacher`], the approximators taught so far with their teachers.
+pub fn teachers() -> std::collections::BTreeMap<String, String> {
+    TEACHERS.with_borrow(|t| t.iter().map(|(a, v)| (a.clone(), v.clone())).collect())
 }
 
 /// The error statistics of every trained variable, by name, since the last call.
@@ -152,7 +182,7 @@ where
     if FROZEN.get() {
         return Ok(());
     }
-    train(&error)
+    step(&error, Some(name))
 }
 
 /// Σ coefficient·mass: an expectation over a distribution whose masses carry the gradients.
@@ -329,15 +359,32 @@ impl Trainable<[f64]> for Compound<Dual> {
 /// up to it (so plateaus are still left at a minimum speed). A non-finite error or gradient
 /// changes nothing and is reported.
 pub fn train(error: &Dual) -> Result<(), LearnError> {
+    step(error, None)
+}
+
+/// [`train`] for the `<-` of variable `teacher`, which under [`Credit::FirstTeacher`] steps
+/// only the approximators it teaches.
+fn step(error: &Dual, teacher: Option<&str>) -> Result<(), LearnError> {
     if !error.is_finite() {
         return Err(LearnError::NotFinite);
     }
+    let first_teacher = CREDIT.get() == Credit::FirstTeacher;
     registry::with(|r| {
         for (fa, g) in error.partials() {
             let a = r.get_mut(*fa);
             let c = &a.control;
             if !c.learning {
                 continue;
+            }
+            if let (true, Some(teacher)) = (first_teacher, teacher) {
+                let taught_by_this = TEACHERS.with_borrow_mut(|t| {
+                    t.entry(a.name.clone())
+                        .or_insert_with(|| teacher.to_string())
+                        == teacher
+                });
+                if !taught_by_this {
+                    continue;
+                }
             }
             let norm = g.iter().map(|x| x * x).sum::<f64>().sqrt();
             let scale = match (c.min_gradient, c.max_gradient) {

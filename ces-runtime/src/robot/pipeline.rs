@@ -17,7 +17,7 @@ use super::log::{Frame, Log, LogWriter};
 use super::sim::{Driver, RunMetrics, Simulator};
 use super::world::{Gesture, Mission, World};
 use super::{run_with_robot, RunEnd};
-use crate::learn::{self, Estimate};
+use crate::learn::{self, Credit, Estimate};
 
 /// What the workflow runs on and where it writes.
 #[derive(Debug, Clone)]
@@ -37,6 +37,8 @@ pub struct Pipeline {
     pub max_epochs: usize,
     /// Epochs without a better validation error before training stops.
     pub patience: usize,
+    /// How the program's `<-` statements share the approximators while training.
+    pub credit: Credit,
     /// The stem of the files written: `STEM.*.mcap` (the data sets), `STEM.params.json`
     /// (the best parameters), `STEM.report.json`.
     pub out: PathBuf,
@@ -54,7 +56,8 @@ impl Pipeline {
     /// From the environment: `CES_WORLD`, `CES_TEST_WORLD` (default: `NAME_day2.toml` beside
     /// the world if it exists), `CES_SEED`, `CES_SAMPLES`, `CES_IMAGES`, `CES_TEST_IMAGES`,
     /// `CES_MISSIONS`,
-    /// `CES_EPOCHS`, `CES_PATIENCE`, and `CES_OUT` (default `robot`).
+    /// `CES_EPOCHS`, `CES_PATIENCE`, `CES_CREDIT` (`first` or `all`, default `first`) and
+    /// `CES_OUT` (default `robot`).
     pub fn from_env() -> Result<Pipeline, RobotError> {
         let var = |name: &str| std::env::var(name).ok();
         let number = |name: &str, default: u64| -> Result<u64, RobotError> {
@@ -85,6 +88,15 @@ impl Pipeline {
             missions: number("CES_MISSIONS", 20)? as usize,
             max_epochs: number("CES_EPOCHS", 40)? as usize,
             patience: number("CES_PATIENCE", 8)? as usize,
+            credit: match var("CES_CREDIT").as_deref() {
+                None | Some("first") => Credit::FirstTeacher,
+                Some("all") => Credit::All,
+                Some(other) => {
+                    return Err(RobotError::Config(format!(
+                        "CES_CREDIT=`{other}`: expected `first` or `all`"
+                    )))
+                }
+            },
             out: var("CES_OUT").unwrap_or_else(|| "robot".into()).into(),
         })
     }
@@ -162,7 +174,13 @@ pub struct Report {
     pub seed: u64,
     pub training_data: TrainingData,
     pub epochs: Vec<Epoch>,
+    /// The latest of `best_epochs`.
     pub best_epoch: usize,
+    /// Per trained variable, the epoch whose parameters its approximators kept.
+    pub best_epochs: BTreeMap<String, usize>,
+    /// Approximator -> the trained variable that taught it (`CES_CREDIT=first`; empty with
+    /// `all`, where every `<-` teaches every approximator its error depends on).
+    pub teachers: BTreeMap<String, String>,
     /// On the validation data, with the best parameters.
     pub heading_error_deg: Option<f64>,
     pub x_rmse_m: Option<f64>,
@@ -219,8 +237,11 @@ fn keep_labels(frame: &mut Frame, names: &[&str]) {
 
 /// A joysticked tour of the whole corridor (Section 4.1: "joy-sticked through the corridor"):
 /// from home, where the carrier asks for A and B, to A, to B and home again, so that every
-/// place and both directions are seen. `samples` frames evenly spaced over the tour are kept
-/// (the odometry in between summed), with localization labels only.
+/// place and both directions are seen. `samples` frames are kept, evenly spaced in the
+/// robot's motion (as a localizer updates after so much travel or turning, not by the
+/// clock): a frame every so many centimetres and degrees, so that waiting adds no copies of
+/// one scan and turning in place is sampled as densely as driving. The odometry in between
+/// is summed; only the localization labels are kept.
 fn localization_run(
     world: &World,
     seed: u64,
@@ -237,18 +258,25 @@ fn localization_run(
     record(tour.clone(), seed, &raw, None)?;
     let log = Log::read(&raw)?;
     let _ = std::fs::remove_file(&raw);
-    let stride = (log.frames.len() / samples.max(1)).max(1);
+    let motion: Vec<f64> = log
+        .frames
+        .iter()
+        .map(|f| {
+            f64::from(f.odometry.transl).abs() / SAMPLE_CM
+                + f64::from(f.odometry.rotation).abs() / SAMPLE_RAD
+        })
+        .collect();
+    let per_sample = motion.iter().sum::<f64>() / samples.max(1) as f64;
     let mut frames: Vec<Frame> = Vec::with_capacity(samples);
-    let (mut rotation, mut transl) = (0.0f64, 0.0f64);
-    for (i, mut frame) in log.frames.into_iter().enumerate() {
+    let (mut rotation, mut transl, mut moved) = (0.0f64, 0.0f64, per_sample);
+    for (mut frame, m) in log.frames.into_iter().zip(motion) {
         rotation += f64::from(frame.odometry.rotation);
         transl += f64::from(frame.odometry.transl);
-        if i % stride != 0 {
+        moved += m;
+        if moved < per_sample || frames.len() == samples {
             continue;
         }
-        if frames.len() == samples {
-            break;
-        }
+        moved -= per_sample;
         frame.odometry.rotation = rotation as f32;
         frame.odometry.transl = transl as f32;
         (rotation, transl) = (0.0, 0.0);
@@ -258,6 +286,11 @@ fn localization_run(
     }
     save(&tour, seed, frames, path)
 }
+
+/// What counts as one unit of motion when spacing the tour's samples: this much travel, or
+/// this much turning.
+const SAMPLE_CM: f64 = 25.0;
+const SAMPLE_RAD: f64 = PI / 18.0;
 
 /// A gesture session (Section 4.5): the robot stands at home while the carrier comes again
 /// and again showing the four gestures in turn (every visit with other clothes, light,
@@ -429,14 +462,59 @@ fn say(bar: &ProgressBar, line: String) {
 
 /// The epochs, the best one and what the validation runs estimated then.
 struct Training {
+    teachers: BTreeMap<String, String>,
     epochs: Vec<Epoch>,
     best_epoch: usize,
+    best_epochs: BTreeMap<String, usize>,
     estimates: BTreeMap<String, Vec<Estimate>>,
 }
 
+/// What early stopping judges as one: trained variables, the approximators they teach, and
+/// the best epoch so far with those approximators' parameters and the variables' estimates.
+struct Stopping {
+    variables: Vec<String>,
+    approximators: Vec<String>,
+    best: (f64, usize),
+    params: Vec<(String, Vec<f64>)>,
+    estimates: BTreeMap<String, Vec<Estimate>>,
+}
+
+/// The groups early stopping judges separately. Under `Credit::FirstTeacher` each trained
+/// variable with the approximators it teaches (the paper trained and cross-validated each
+/// stage of its program on its own); under `Credit::All`, where every error moves every
+/// approximator, all of them together.
+fn stopping_groups(validation: &BTreeMap<String, f64>, credit: Credit) -> Vec<Stopping> {
+    let teachers = learn::teachers();
+    let group = |variables: Vec<String>, approximators: Vec<String>| Stopping {
+        variables,
+        approximators,
+        best: (f64::INFINITY, 0),
+        params: Vec::new(),
+        estimates: BTreeMap::new(),
+    };
+    match credit {
+        Credit::FirstTeacher => validation
+            .keys()
+            .map(|variable| {
+                let taught = teachers
+                    .iter()
+                    .filter(|(_, teacher)| *teacher == variable)
+                    .map(|(fa, _)| fa.clone())
+                    .collect();
+                group(vec![variable.clone()], taught)
+            })
+            .collect(),
+        Credit::All => vec![group(
+            validation.keys().cloned().collect(),
+            learn::approximators(),
+        )],
+    }
+}
+
 /// Trains on the `train` logs for epochs, each followed by frozen runs over the `valid` logs,
-/// until `p.patience` epochs bring no better validation error; saves and loads the best
-/// parameters.
+/// until `p.patience` epochs bring no better validation error for any stopping group (see
+/// [`stopping_groups`]); then every approximator gets the parameters of its group's best
+/// epoch, which are saved.
 fn train(
     main: fn() -> i32,
     p: &Pipeline,
@@ -445,7 +523,8 @@ fn train(
     valid: &[&Log],
 ) -> Result<Training, RobotError> {
     let mut epochs: Vec<Epoch> = Vec::new();
-    let mut best = (f64::INFINITY, 0, BTreeMap::new());
+    let mut groups: Vec<Stopping> = Vec::new();
+    learn::set_credit(p.credit);
     for epoch in 1..=p.max_epochs {
         learn::set_frozen(false);
         let mut training = BTreeMap::new();
@@ -460,13 +539,31 @@ fn train(
             estimates.extend(estimated);
         }
         let first = epochs.first().map_or(&validation, |e| &e.validation);
-        let validation_error = validation
-            .iter()
-            .map(|(name, e)| match first.get(name) {
-                Some(f) if *f > 0.0 => e / f,
-                _ => 1.0,
-            })
-            .sum();
+        let relative = |name: &String| match (validation.get(name), first.get(name)) {
+            (Some(e), Some(f)) if *f > 0.0 => e / f,
+            _ => 1.0,
+        };
+        let validation_error = validation.keys().map(relative).sum();
+        if groups.is_empty() {
+            groups = stopping_groups(&validation, p.credit);
+        }
+        for g in &mut groups {
+            let error: f64 = g.variables.iter().map(relative).sum();
+            if error < g.best.0 {
+                g.best = (error, epoch);
+                g.params = g
+                    .approximators
+                    .iter()
+                    .map(|fa| Ok((fa.clone(), learn::params(learn::declare(fa))?)))
+                    .collect::<Result<_, learn::LearnError>>()
+                    .map_err(|e| RobotError::Config(e.to_string()))?;
+                g.estimates = g
+                    .variables
+                    .iter()
+                    .filter_map(|v| Some((v.clone(), estimates.get(v)?.clone())))
+                    .collect();
+            }
+        }
         let errors: Vec<String> = validation
             .iter()
             .map(|(name, e)| format!("{name} {e:.4}"))
@@ -480,25 +577,37 @@ fn train(
                 errors.join(", ")
             ),
         );
-        if validation_error < best.0 {
-            best = (validation_error, epoch, estimates);
-            learn::save_params(p.params()).map_err(|e| RobotError::Config(e.to_string()))?;
-        }
         epochs.push(Epoch {
             epoch,
             training,
             validation,
             validation_error,
         });
-        if epoch - best.1 >= p.patience {
+        if groups.iter().all(|g| epoch - g.best.1 >= p.patience) {
             break;
         }
     }
-    learn::load_params(p.params()).map_err(|e| RobotError::Config(e.to_string()))?;
+    let teachers = learn::teachers();
+    learn::set_credit(Credit::All);
+    let mut estimates = BTreeMap::new();
+    let mut best_epochs = BTreeMap::new();
+    for g in groups {
+        for (fa, values) in &g.params {
+            learn::set_params(learn::declare(fa), values)
+                .map_err(|e| RobotError::Config(e.to_string()))?;
+        }
+        for v in &g.variables {
+            best_epochs.insert(v.clone(), g.best.1);
+        }
+        estimates.extend(g.estimates);
+    }
+    learn::save_params(p.params()).map_err(|e| RobotError::Config(e.to_string()))?;
     Ok(Training {
+        teachers,
         epochs,
-        best_epoch: best.1,
-        estimates: best.2,
+        best_epoch: best_epochs.values().copied().max().unwrap_or(0),
+        best_epochs,
+        estimates,
     })
 }
 
@@ -623,6 +732,8 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
             validation_images: gest_valid.frames.len(),
         },
         best_epoch: training.best_epoch,
+        best_epochs: training.best_epochs,
+        teachers: training.teachers,
         epochs: training.epochs,
         heading_error_deg: validation.heading_error_deg,
         x_rmse_m: validation.x_rmse_m,

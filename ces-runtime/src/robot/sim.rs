@@ -113,6 +113,9 @@ enum Phase {
     Done,
 }
 
+/// How far apart the operator's weaving points are.
+const WEAVE_SPACING_CM: f64 = 150.0;
+
 enum Task {
     Until(f64),
     GoTo(Vec2),
@@ -709,18 +712,40 @@ impl Simulator {
         let loc = &self.world.locations;
         js.plan
             .push_back(Task::Until(self.time + self.world.joystick.react_s));
+        let home = Vec2::new(loc.home.x_cm, loc.home.y_cm);
+        let mut from = home;
         for (wanted, place) in [(gesture.left(), &loc.a), (gesture.right(), &loc.b)] {
             if wanted {
-                js.plan
-                    .push_back(Task::GoTo(Vec2::new(place.x_cm, place.y_cm)));
+                let to = Vec2::new(place.x_cm, place.y_cm);
+                self.plan_drive(js, from, to);
                 js.plan.push_back(Task::Honk);
                 js.plan.push_back(Task::AwaitButton);
+                from = to;
             }
         }
-        js.plan
-            .push_back(Task::GoTo(Vec2::new(loc.home.x_cm, loc.home.y_cm)));
+        self.plan_drive(js, from, home);
         js.plan
             .push_back(Task::Face(loc.home.heading_deg.to_radians()));
+    }
+
+    /// Drives from `from` to `to`, weaving: every `WEAVE_SPACING_CM` through a point up to
+    /// `joystick.weave_cm` to either side of the straight line (kept clear of the walls).
+    fn plan_drive(&self, js: &mut Joystick, from: Vec2, to: Vec2) {
+        let weave = self.world.joystick.weave_cm;
+        let legs = ((to - from).norm() / WEAVE_SPACING_CM).floor().max(1.0) as usize;
+        let margin = self.world.robot.radius_cm + 30.0;
+        let (lo, hi) = (margin, self.world.corridor.width_cm - margin);
+        for k in 1..legs {
+            let along = from + (to - from) * (k as f64 / legs as f64);
+            let offset = if weave > 0.0 {
+                js.rng.random_range(-weave..weave)
+            } else {
+                0.0
+            };
+            let x = (along.x + offset).clamp(lo.min(hi), hi.max(lo));
+            js.plan.push_back(Task::GoTo(Vec2::new(x, along.y)));
+        }
+        js.plan.push_back(Task::GoTo(to));
     }
 
     fn someone_ahead(&self, gap: f64) -> bool {

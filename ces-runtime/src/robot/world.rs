@@ -254,6 +254,10 @@ pub struct JoystickSpec {
     pub react_s: f64,
     /// The operator stops when someone is this close in front.
     pub stop_cm: f64,
+    /// How far to either side of the straight line the operator weaves while driving a
+    /// delivery, so that a recording sees the robot across the corridor, not on one line.
+    #[serde(default)]
+    pub weave_cm: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -505,6 +509,7 @@ impl World {
         positive("joystick.arrive_cm", j.arrive_cm)?;
         non_negative("joystick.react_s", j.react_s)?;
         non_negative("joystick.stop_cm", j.stop_cm)?;
+        non_negative("joystick.weave_cm", j.weave_cm)?;
         for (key, names) in [
             ("labels.live", &self.labels.live),
             ("labels.recorded", &self.labels.recorded),
