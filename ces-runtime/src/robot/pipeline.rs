@@ -292,9 +292,16 @@ fn localization_run(
 const SAMPLE_CM: f64 = 25.0;
 const SAMPLE_RAD: f64 = PI / 18.0;
 
-/// A gesture session (Section 4.5): the robot stands at home while the carrier comes again
-/// and again showing the four gestures in turn (every visit with other clothes, light,
-/// distance and pose), people walking by; `images` frames, gesture labels only.
+/// A gesture session (Section 4.5): the robot stands at home, people walking by, and the
+/// carrier poses for it, one picture per pose: he steps onto a mark in front of it, shows one
+/// of the four gestures (in turn), the picture is taken, he steps away. He is cooperative as
+/// in the paper, "so that the hands appear at roughly the same position": the mark is the
+/// middle of where he stands in operation, and he raises (or hangs) his arms the same way
+/// every time, up to the world's frame-to-frame arm noise, sway and half-raised arms. Every
+/// pose is a visit of its own, with the world's draw of clothes and light. For every four
+/// poses one picture of the scene without him is taken too, so that the recogniser also
+/// learns the empty corridor the waiting robot sees most of the time. `images` frames,
+/// gesture labels only.
 fn gesture_session(
     world: &World,
     seed: u64,
@@ -302,22 +309,41 @@ fn gesture_session(
     path: &Path,
 ) -> Result<Log, RobotError> {
     let mut session = world.clone();
-    session.rules.home_dwell_s = 0.5;
+    let middle = |r: [f64; 2]| [(r[0] + r[1]) / 2.0; 2];
+    let c = &mut session.carrier;
+    c.distance_cm = middle(c.distance_cm);
+    c.lateral_cm = middle(c.lateral_cm);
+    c.height_scale = middle(c.height_scale);
+    c.raised_arm_deg = middle(c.raised_arm_deg);
+    c.lowered_arm_deg = middle(c.lowered_arm_deg);
+    // He shows each pose for one frame and is back one frame later.
+    let frame_s = session.sim.frame_s;
+    session.rules.home_dwell_s = 0.0;
     session.missions = (0..images)
         .map(|i| Mission {
-            wait_s: 1.0,
+            wait_s: frame_s,
             gesture: Gesture::ALL[i % Gesture::ALL.len()],
-            show_s: 2.0,
+            show_s: frame_s,
         })
         .collect();
     let recorded = session.labels.recorded.clone();
     // Driven by a program that never moves it: the robot stands still.
     let mut sim = Simulator::new(session.clone(), seed, Driver::Program)?;
     let mut frames = Vec::with_capacity(images);
+    let (mut poses, mut empty) = (0, 0);
     while frames.len() < images {
-        let mut frame = sim.frame(0, &recorded);
-        keep_labels(&mut frame, &GESTURE_LABELS);
-        frames.push(frame);
+        let present = sim.carrier_present();
+        if present || empty * 4 < poses {
+            let mut frame = sim.frame(0, &recorded);
+            keep_labels(&mut frame, &GESTURE_LABELS);
+            frame.index = frames.len() as u64;
+            frames.push(frame);
+            if present {
+                poses += 1;
+            } else {
+                empty += 1;
+            }
+        }
         if !sim.advance() {
             break;
         }

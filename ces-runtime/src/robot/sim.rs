@@ -241,6 +241,11 @@ impl Simulator {
         &self.world
     }
 
+    /// Whether the carrier is in front of the robot now (showing his gesture).
+    pub(crate) fn carrier_present(&self) -> bool {
+        matches!(self.phase, Phase::Present { .. })
+    }
+
     /// The current frame's index (0 at the start).
     pub fn frame_index(&self) -> u64 {
         self.frame
