@@ -31,11 +31,19 @@ fn main() {
     });
     match report {
         Ok(r) => {
+            // With no record evaluated (a fault in training) the errors are undefined.
+            let cm = |v: f64| {
+                if v.is_finite() {
+                    format!("{v:.1} cm")
+                } else {
+                    "n/a".to_string()
+                }
+            };
             for (name, m) in [("BaLL", &r.ball), ("Markov localization", &r.baseline)] {
                 println!(
-                    "{name}: mean error {:.1} cm, 95th percentile {:.1} cm over {} held-out records; training {:.1} s, evaluation {:.1} s{}",
-                    m.mean_error_cm,
-                    m.p95_error_cm,
+                    "{name}: mean error {}, 95th percentile {} over {} held-out records; training {:.1} s, evaluation {:.1} s{}",
+                    cm(m.mean_error_cm),
+                    cm(m.p95_error_cm),
                     m.evaluated_records,
                     m.training_s,
                     m.evaluation_s,
