@@ -160,10 +160,17 @@ fn the_two_days_look_different() {
         }
         m
     };
-    let (ma, mb) = (mean_image(&a), mean_image(&b));
-    // Day two is darker: the mean wall brightness (top rows) is lower.
+    // Day two's light is darker: the mean wall brightness (top rows) is lower, before the
+    // camera's white balance evens it out (as it partly evens out the clothes' colours).
+    let raw = |w: &World| {
+        let mut w = w.clone();
+        w.camera.auto_white_balance = false;
+        mean_image(&w)
+    };
     let top = |m: &[f64]| m[..60].iter().sum::<f64>() / 60.0;
-    assert!(top(&mb) < top(&ma) - 0.05, "{} vs {}", top(&mb), top(&ma));
+    let (ra, rb) = (raw(&a), raw(&b));
+    assert!(top(&rb) < top(&ra) - 0.05, "{} vs {}", top(&rb), top(&ra));
+    let (ma, mb) = (ra, rb);
     // And its torso (the centre) has other colours.
     let torso = |m: &[f64]| -> Vec<f64> { (0..3).map(|ch| m[(4 * 10 + 5) * 3 + ch]).collect() };
     let d: f64 = torso(&ma)
@@ -209,4 +216,35 @@ fn a_recording_labels_the_gesture_while_the_carrier_is_in_view() {
         left > 2.0 * right && left > 2.0 * before,
         "{left} {right} {before}"
     );
+}
+
+/// With `auto_white_balance` every channel of a picture averages mid-grey (up to the values
+/// clipped at 0 and 1), whatever the light; without it the darker day-two light shows.
+#[test]
+fn white_balance_brings_every_channel_to_mid_grey() {
+    let channel_means = |w: &World| -> Vec<f64> {
+        gesture_samples(w, 5, 20)
+            .iter()
+            .flat_map(|s| {
+                (0..3).map(move |ch| {
+                    s.image
+                        .iter()
+                        .skip(ch)
+                        .step_by(3)
+                        .map(|&v| f64::from(v))
+                        .sum::<f64>()
+                        / 100.0
+                })
+            })
+            .collect()
+    };
+    let day2 = world("corridor_day2.toml");
+    assert!(day2.camera.auto_white_balance);
+    for m in channel_means(&day2) {
+        assert!((m - 0.5).abs() < 0.03, "channel mean {m}");
+    }
+    let mut raw = day2.clone();
+    raw.camera.auto_white_balance = false;
+    let means = channel_means(&raw);
+    assert!(means.iter().any(|m| (m - 0.5).abs() > 0.05), "{means:?}");
 }

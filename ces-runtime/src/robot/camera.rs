@@ -146,7 +146,7 @@ pub(crate) fn render(
     near_first.sort_by(|a, b| a.depth.total_cmp(&b.depth));
     let flicker = 1.0 + spec.flicker_sd * normal(rng);
     let (half_w, half_h) = (IMAGE_WIDTH as f64 / 2.0, IMAGE_HEIGHT as f64 / 2.0);
-    let mut image = [0.0f32; IMAGE_LEN];
+    let mut raw = [0.0f64; IMAGE_LEN];
     for row in 0..IMAGE_HEIGHT {
         for col in 0..IMAGE_WIDTH {
             let mut sum = [0.0; 3];
@@ -180,13 +180,33 @@ pub(crate) fn render(
             let light_here = light.brightness * flicker * (1.0 + slope);
             for ch in 0..3 {
                 let mean = sum[ch] / (SUPERSAMPLE * SUPERSAMPLE) as f64;
-                let value = mean * light_here * light.tint[ch] + spec.pixel_noise_sd * normal(rng);
-                image[(row * IMAGE_WIDTH + col) * 3 + ch] = value.clamp(0.0, 1.0) as f32;
+                raw[(row * IMAGE_WIDTH + col) * 3 + ch] =
+                    mean * light_here * light.tint[ch] + spec.pixel_noise_sd * normal(rng);
             }
         }
     }
+    let gain = if spec.auto_white_balance {
+        [0, 1, 2].map(|ch| {
+            let sum: f64 = raw.iter().skip(ch).step_by(3).sum();
+            let mean = sum / (IMAGE_LEN / 3) as f64;
+            if mean > 0.0 {
+                GREY / mean
+            } else {
+                1.0
+            }
+        })
+    } else {
+        [1.0; 3]
+    };
+    let mut image = [0.0f32; IMAGE_LEN];
+    for (i, (out, v)) in image.iter_mut().zip(raw).enumerate() {
+        *out = (v * gain[i % 3]).clamp(0.0, 1.0) as f32;
+    }
     image
 }
+
+/// The mean a white-balanced picture's channels are scaled to.
+const GREY: f64 = 0.5;
 
 struct Ray {
     ahead: f64,

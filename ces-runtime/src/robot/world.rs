@@ -176,6 +176,10 @@ pub struct CameraSpec {
     /// Frame-to-frame brightness flicker, relative s.d.
     pub flicker_sd: f64,
     pub pixel_noise_sd: f64,
+    /// Automatic gain and white balance, as a camera's: each channel of a picture scaled so
+    /// that its mean is mid-grey (the grey-world rule), before the values are clipped.
+    #[serde(default)]
+    pub auto_white_balance: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
