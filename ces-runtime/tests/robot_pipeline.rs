@@ -8,7 +8,7 @@ use ces_runtime::learn::{self, Credit, Elem, Estimate, FaInput, FaKind, Param};
 use ces_runtime::robot::pipeline::{
     deliveries, gesture_score, run_pipeline, tracking, Pipeline, Report,
 };
-use ces_runtime::robot::{hal, Delivery, Gesture, MissionRecord, Pose, RunMetrics, World};
+use ces_runtime::robot::{hal, Delivery, Gesture, Log, MissionRecord, Pose, RunMetrics, World};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -123,6 +123,32 @@ fn records_trains_with_early_stopping_and_evaluates() {
     assert_eq!(written["best_epoch"], report.best_epoch);
     assert_eq!(written["training_data"]["labelled_images"], 20);
     assert!(pipeline.params().exists(), "the best parameters are saved");
+    // The localization tour: a frame per so much motion (none while the robot waits), the
+    // whole tour home -> A -> B -> home, and the operator weaving across the corridor.
+    let tour = Log::read(&dir.path().join("robot.samples-train.mcap")).unwrap();
+    assert_eq!(tour.frames.len(), 30);
+    for f in &tour.frames[1..] {
+        let o = f.odometry;
+        assert!(
+            o.transl != 0.0 || o.rotation != 0.0,
+            "frame {} did not move",
+            f.index
+        );
+    }
+    let ys: Vec<f64> = tour.frames.iter().map(|f| f.truth.y).collect();
+    let top = ys.iter().copied().fold(f64::MIN, f64::max);
+    assert!(top > world.locations.b.y_cm - 150.0, "reached B: {top}");
+    let last = *ys.last().unwrap();
+    assert!(
+        last < world.locations.home.y_cm + 400.0,
+        "back home: {last}"
+    );
+    let xs = tour.frames.iter().map(|f| f.truth.x);
+    let (lo, hi) = xs.fold((f64::MAX, f64::MIN), |(lo, hi), x| (lo.min(x), hi.max(x)));
+    assert!(
+        hi - lo > world.joystick.weave_cm,
+        "weaving across the corridor: x in [{lo}, {hi}]"
+    );
 }
 
 #[test]
