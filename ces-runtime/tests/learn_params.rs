@@ -354,3 +354,27 @@ fn saving_is_atomic() {
         .collect();
     assert_eq!(names.len(), 2, "temporary file left: {names:?}");
 }
+
+/// A snapshot keeps parameters and input standardisation: restored after more training
+/// (which also moves the standardiser, still within its first calls), the approximator
+/// computes what it computed when the snapshot was taken.
+#[test]
+fn a_snapshot_restores_parameters_and_standardiser() {
+    let fa = net("snapshot");
+    exercise(fa);
+    let probe = consts(&[3.0, 40.0]);
+    let out = || eval_floats(fa, &FaInput::Floats(&probe)).unwrap()[0].value();
+    let taken = snapshot("snapshot").unwrap();
+    let (before, params_before) = (out(), params(fa).unwrap());
+    exercise(fa);
+    // Inputs far from the first ones move the standardiser's mean.
+    for k in 0..20 {
+        let x = consts(&[500.0 + k as f64, -300.0]);
+        eval_floats(fa, &FaInput::Floats(&x)).unwrap();
+    }
+    assert_ne!(out(), before);
+    restore(&taken).unwrap();
+    assert_eq!(params(fa).unwrap(), params_before);
+    assert_eq!(out(), before, "standardiser restored too");
+    assert!(snapshot("never declared").is_none());
+}

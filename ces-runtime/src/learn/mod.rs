@@ -21,7 +21,7 @@ mod train;
 pub use dual::Dual;
 pub use error::LearnError;
 pub use eval::{eval_compound, eval_floats, eval_prob_float, eval_prob_int, FaInput};
-pub use persist::{load_params, save_params};
+pub use persist::{load_params, restore, save_params, snapshot, Snapshot};
 pub use registry::{
     approximators, configure, declare, name, params, set, set_params, set_seed, set_standardiser,
     Elem, FaId, FaKind, Param, DEFAULT_CENTRES, DEFAULT_DEGREE, DEFAULT_HIDDEN, STANDARDISE_CALLS,

@@ -28,6 +28,22 @@ pub(crate) struct Saved {
 }
 
 impl Saved {
+    /// A configured approximator as it stands (`None` if not configured).
+    fn of(a: &registry::Approximator) -> Option<Saved> {
+        let c = a.config.as_ref()?;
+        Some(Saved {
+            name: a.name.clone(),
+            kind: c.kind,
+            in_dim: c.in_dim,
+            in_elem: c.in_elem,
+            out_dim: c.out_dim,
+            out_elem: c.out_elem,
+            extra: c.extra.clone(),
+            params: a.params.clone(),
+            standardiser: a.standardiser.clone(),
+        })
+    }
+
     /// The configuration this entry was saved under.
     pub fn config(&self) -> Result<Config, LearnError> {
         Config::new(
@@ -80,24 +96,7 @@ struct File {
 pub fn save_params(path: impl AsRef<Path>) -> Result<(), LearnError> {
     let path = path.as_ref();
     let file = registry::with(|r| {
-        let mut approximators: Vec<Saved> = r
-            .fas
-            .iter()
-            .filter_map(|a| {
-                let c = a.config.as_ref()?;
-                Some(Saved {
-                    name: a.name.clone(),
-                    kind: c.kind,
-                    in_dim: c.in_dim,
-                    in_elem: c.in_elem,
-                    out_dim: c.out_dim,
-                    out_elem: c.out_elem,
-                    extra: c.extra.clone(),
-                    params: a.params.clone(),
-                    standardiser: a.standardiser.clone(),
-                })
-            })
-            .collect();
+        let mut approximators: Vec<Saved> = r.fas.iter().filter_map(Saved::of).collect();
         let mut pending: Vec<&Saved> = r.pending.values().collect();
         pending.sort_by(|a, b| a.name.cmp(&b.name));
         approximators.extend(pending.into_iter().cloned());
@@ -133,6 +132,28 @@ pub fn save_params(path: impl AsRef<Path>) -> Result<(), LearnError> {
         return Err(io(e));
     }
     Ok(())
+}
+
+/// One configured approximator's parameters and input standardisation, kept in memory (a
+/// training workflow keeps the best epoch's without writing a file per epoch).
+#[derive(Clone, Debug)]
+pub struct Snapshot(Saved);
+
+/// The current state of the configured approximator `name`, if there is one.
+pub fn snapshot(name: &str) -> Option<Snapshot> {
+    registry::with(|r| Saved::of(r.get(r.find(name)?)).map(Snapshot))
+}
+
+/// Puts a [`snapshot`] back (momentum restarts from zero). The approximator must still be
+/// configured as it was.
+pub fn restore(snapshot: &Snapshot) -> Result<(), LearnError> {
+    let saved = &snapshot.0;
+    registry::with(|r| match r.find(&saved.name) {
+        Some(fa) => r.get_mut(fa).adopt(saved),
+        None => Err(LearnError::NotConfigured {
+            name: saved.name.clone(),
+        }),
+    })
 }
 
 /// Reads parameters saved by [`save_params`]. Each entry goes to the approximator of its name:

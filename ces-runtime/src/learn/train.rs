@@ -56,7 +56,7 @@ thread_local! {
     static FROZEN: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
     static CREDIT: std::cell::Cell<Credit> = const { std::cell::Cell::new(Credit::All) };
     /// Under `Credit::FirstTeacher`: approximator name -> the variable teaching it.
-    static TEACHERS: std::cell::RefCell<std::collections::HashMap<String, String>> =
+    static TEACHERS: std::cell::RefCell<std::collections::BTreeMap<String, String>> =
         Default::default();
     static ERRORS: std::cell::RefCell<std::collections::BTreeMap<String, ErrorStats>> =
         Default::default();
@@ -80,7 +80,7 @@ pub fn set_credit(credit: Credit) {
 
 /// Under [`Credit::FirstTeacher`], the approximators taught so far with their teachers.
 pub fn teachers() -> std::collections::BTreeMap<String, String> {
-    TEACHERS.with_borrow(|t| t.iter().map(|(a, v)| (a.clone(), v.clone())).collect())
+    TEACHERS.with_borrow(|t| t.clone())
 }
 
 /// The error statistics of every trained variable, by name, since the last call.
@@ -377,10 +377,12 @@ fn step(error: &Dual, teacher: Option<&str>) -> Result<(), LearnError> {
                 continue;
             }
             if let (true, Some(teacher)) = (first_teacher, teacher) {
-                let taught_by_this = TEACHERS.with_borrow_mut(|t| {
-                    t.entry(a.name.clone())
-                        .or_insert_with(|| teacher.to_string())
-                        == teacher
+                let taught_by_this = TEACHERS.with_borrow_mut(|t| match t.get(&a.name) {
+                    Some(taught_by) => taught_by == teacher,
+                    None => {
+                        t.insert(a.name.clone(), teacher.to_string());
+                        true
+                    }
                 });
                 if !taught_by_this {
                     continue;

@@ -496,12 +496,14 @@ struct Training {
 }
 
 /// What early stopping judges as one: trained variables, the approximators they teach, and
-/// the best epoch so far with those approximators' parameters and the variables' estimates.
+/// the best epoch so far with those approximators' states (parameters and input
+/// standardisation, which is still being fitted in the first epochs) and the variables'
+/// estimates.
 struct Stopping {
     variables: Vec<String>,
     approximators: Vec<String>,
     best: (f64, usize),
-    params: Vec<(String, Vec<f64>)>,
+    snapshots: Vec<learn::Snapshot>,
     estimates: BTreeMap<String, Vec<Estimate>>,
 }
 
@@ -515,7 +517,7 @@ fn stopping_groups(validation: &BTreeMap<String, f64>, credit: Credit) -> Vec<St
         variables,
         approximators,
         best: (f64::INFINITY, 0),
-        params: Vec::new(),
+        snapshots: Vec::new(),
         estimates: BTreeMap::new(),
     };
     match credit {
@@ -577,12 +579,11 @@ fn train(
             let error: f64 = g.variables.iter().map(relative).sum();
             if error < g.best.0 {
                 g.best = (error, epoch);
-                g.params = g
+                g.snapshots = g
                     .approximators
                     .iter()
-                    .map(|fa| Ok((fa.clone(), learn::params(learn::declare(fa))?)))
-                    .collect::<Result<_, learn::LearnError>>()
-                    .map_err(|e| RobotError::Config(e.to_string()))?;
+                    .filter_map(|fa| learn::snapshot(fa))
+                    .collect();
                 g.estimates = g
                     .variables
                     .iter()
@@ -618,9 +619,8 @@ fn train(
     let mut estimates = BTreeMap::new();
     let mut best_epochs = BTreeMap::new();
     for g in groups {
-        for (fa, values) in &g.params {
-            learn::set_params(learn::declare(fa), values)
-                .map_err(|e| RobotError::Config(e.to_string()))?;
+        for snapshot in &g.snapshots {
+            learn::restore(snapshot).map_err(|e| RobotError::Config(e.to_string()))?;
         }
         for v in &g.variables {
             best_epochs.insert(v.clone(), g.best.1);
