@@ -204,7 +204,7 @@ fn sum_of_two_uniforms() {
         variance: 1.0 / 6.0,
         build: || uniform(0.0, 1.0).add(&uniform(0.0, 1.0)).unwrap(),
     };
-    check(&case, [1e-12; 3], [1.1e-2, 1.1e-4, 1.1e-6]);
+    check(&case, [1e-12; 3], [1.1e-3, 1.1e-6, 1.1e-9]);
     let cdf = |t: f64| {
         if t <= 1.0 {
             t * t / 2.0
@@ -272,6 +272,42 @@ fn small_steps_keep_the_mean_and_do_not_diffuse() {
     assert!((y.mean() - 3300.0).abs() < 0.5, "mean {}", y.mean());
     let sd = y.variance().sqrt();
     assert!((9.0..14.0).contains(&sd), "s.d. {sd}");
+}
+
+/// A filter's prediction step adds its noisy motion, a density wider than the belief's cells,
+/// every step. Each sum must add the summand's variance and no more: a sum that binned each
+/// pair of cells onto the two cells it straddles added a sixth of a cell width squared every
+/// time, and at the default 10 cells the heading belief of the mail robot took more spread
+/// from that than from its noise. The support grows with every step, so this also covers
+/// the merging of cells beyond `cell_limit()`.
+#[test]
+fn iterated_sums_add_the_summands_variance() {
+    let belief = normal(1.3, 0.0172).bayes(&uniform(0.0, PI)).unwrap();
+    let step = normal(-0.0776, 0.00776);
+    let mut x = belief.clone();
+    for _ in 0..10 {
+        x = x.add(&step).unwrap();
+    }
+    let mean = belief.mean() + 10.0 * step.mean();
+    let variance = belief.variance() + 10.0 * step.variance();
+    assert!(
+        (x.mean() - mean).abs() < 1e-6,
+        "mean {} for {mean}",
+        x.mean()
+    );
+    // Before: 1.15 for 0.117.
+    assert!(
+        error(x.variance(), variance) < 0.3,
+        "variance {} for {variance}",
+        x.variance()
+    );
+    // One step with operands of one cell width adds exactly.
+    let one = belief.add(&belief).unwrap();
+    assert!(
+        error(one.variance(), 2.0 * belief.variance()) < 1e-9,
+        "{}",
+        one.variance()
+    );
 }
 
 #[test]

@@ -168,15 +168,21 @@ fn shifted_mixture<S: Scalar>(x: &ProbFloat<S>, y: &ProbFloat<S>) -> Result<Prob
     mix_floats(&weighted)
 }
 
-/// The sum of two piecewise-uniform densities, exactly per cell: both on cells of the coarser
-/// width `w` (the finer one rebinned, its mean kept), the masses convolved; each convolved
-/// mass `c_k` is a triangle over two cells, so result cell `m` receives `(c_{m-1} + c_m) / 2`.
+/// The sum of two piecewise-uniform densities: both on cells of the coarser width `w` (the
+/// finer one rebinned, its mean kept), the masses convolved, and the result kept to the sum's
+/// exact mean and variance.
+///
+/// Convolving the masses puts each pair's mass at the sum of the two cell centres; the exact
+/// sum of two cells is a triangle around that point, of variance `w²/6`. Binning each triangle
+/// onto the two cells it straddles (the mass of each cell exactly) adds `w²/6` of spread every
+/// time: a filter adding its motion to its belief every step diffuses by that much per step
+/// (at 10 cells a belief spread over the whole range within a few dozen steps). Instead each
+/// convolved mass stays on its cell, giving `ε` of itself to either neighbour, `ε` chosen so
+/// that the variance is `var x + var y` (`1/24` when neither was rebinned).
 ///
 /// A summand whose whole range is narrower than the other's cells is not binned: binned, it
-/// would fill a whole cell, and a filter adding a small motion to its belief every step would
-/// diffuse by a cell's spread each time (and its cells widen with the spread, so the belief
-/// blows up). The other is shifted by its mean instead and the summand's variance added by a
-/// three-point kernel on the other's cells.
+/// would fill a whole cell. The other is shifted by its mean instead and the summand's
+/// variance added by the same three-point kernel.
 fn sum_of_densities<S: Scalar>(x: &ProbFloat<S>, y: &ProbFloat<S>) -> Result<ProbFloat<S>, Fault> {
     let span = |d: &ProbFloat<S>| {
         let (lo, hi) = d.range();
@@ -191,35 +197,49 @@ fn sum_of_densities<S: Scalar>(x: &ProbFloat<S>, y: &ProbFloat<S>) -> Result<Pro
     let width = x.cell_width().max(y.cell_width());
     let a = x.rebinned(width)?;
     let b = y.rebinned(width)?;
+    // No cells are added for the kernel to spread into: a sum of two fresh densities then
+    // keeps within `cell_limit()`, where one more cell would merge them all in pairs.
     let c = S::convolve(&a.masses, &b.masses);
-    let origin = a.grid.centre(a.first) + b.grid.centre(b.first) - width / 2.0;
-    let half = S::from_f64(0.5);
-    let at = |k: usize| c.get(k).cloned().unwrap_or_else(S::zero);
-    let masses = (0..=c.len())
-        .map(|m| {
-            let before = if m == 0 { S::zero() } else { at(m - 1) };
-            (before + at(m)) * half.clone()
-        })
-        .collect();
-    ProbFloat::from_dense(Dense {
-        grid: Grid { origin, width },
+    let grid = Grid {
+        origin: a.grid.centre(a.first) + b.grid.centre(b.first),
+        width,
+    };
+    let wanted = x.variance().value() + y.variance().value();
+    let centres = centres_variance(&c, &grid);
+    let epsilon =
+        ((wanted - centres - width * width / 12.0) / (2.0 * width * width)).clamp(0.0, 0.25);
+    let mut dense = Dense {
+        grid,
         first: 0,
-        masses,
-    })
+        masses: c,
+    };
+    spread(&mut dense, epsilon);
+    ProbFloat::from_dense(dense)
 }
 
-/// `wide + narrow` for a `narrow` density within one of `wide`'s cells: `wide` shifted by the
-/// mean of `narrow`, each cell then giving `ε` of its mass to either neighbour, with the
-/// kernel's variance `2εw²` that of `narrow`. The support is not widened (mass that would
-/// leave an end cell stays in it), so that small steps do not add cells.
-fn shifted_and_spread<S: Scalar>(
-    wide: &ProbFloat<S>,
-    narrow: &ProbFloat<S>,
-) -> Result<ProbFloat<S>, Fault> {
-    let shift = narrow.mean().value();
-    let mut dense = wide.affine(|v| v + shift, 1.0)?.to_dense();
-    let w = dense.grid.width;
-    let epsilon = S::from_f64(narrow.variance().value() / (2.0 * w * w));
+/// The variance of masses placed at their cells' centres.
+fn centres_variance<S: Scalar>(masses: &[S], grid: &Grid) -> f64 {
+    let (mut total, mut sum, mut squares) = (0.0, 0.0, 0.0);
+    for (k, m) in masses.iter().enumerate() {
+        let (v, m) = (grid.centre(k as i64), m.value());
+        total += m;
+        sum += m * v;
+        squares += m * v * v;
+    }
+    if total <= 0.0 {
+        return 0.0;
+    }
+    let mean = sum / total;
+    (squares / total - mean * mean).max(0.0)
+}
+
+/// Each cell gives `epsilon` of its mass to either neighbour (a kernel of variance `2εw²`);
+/// mass that would leave an end cell stays in it.
+fn spread<S: Scalar>(dense: &mut Dense<S>, epsilon: f64) {
+    if epsilon == 0.0 {
+        return;
+    }
+    let epsilon = S::from_f64(epsilon);
     let old = dense.masses.clone();
     for (k, m) in dense.masses.iter_mut().enumerate() {
         let mut moved = S::zero();
@@ -230,5 +250,18 @@ fn shifted_and_spread<S: Scalar>(
         }
         *m = old[k].clone() + moved;
     }
+}
+
+/// `wide + narrow` for a `narrow` density within one of `wide`'s cells: `wide` shifted by the
+/// mean of `narrow`, then spread by a kernel of `narrow`'s variance. The support is not
+/// widened, so that small steps do not add cells.
+fn shifted_and_spread<S: Scalar>(
+    wide: &ProbFloat<S>,
+    narrow: &ProbFloat<S>,
+) -> Result<ProbFloat<S>, Fault> {
+    let shift = narrow.mean().value();
+    let mut dense = wide.affine(|v| v + shift, 1.0)?.to_dense();
+    let w = dense.grid.width;
+    spread(&mut dense, narrow.variance().value() / (2.0 * w * w));
     ProbFloat::from_dense(dense)
 }

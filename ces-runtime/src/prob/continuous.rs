@@ -84,12 +84,59 @@ impl<S: Scalar> Dense<S> {
             self.first.div_euclid(factor),
             last.div_euclid(factor),
         );
+        let mean = self.mean();
         for (i, m) in self.masses.into_iter().enumerate() {
             out.add((self.first + i as i64).div_euclid(factor), m);
         }
+        // Merged cells put their mass at the coarse centre, which moves the mean by up to half
+        // a coarse cell; a belief coarsened step after step would drift. The grid is shifted
+        // back (as `rebinned` does).
+        if let (Some(before), Some(after)) = (mean, out.mean()) {
+            out.grid.origin += before - after;
+        }
         out
     }
+
+    /// The mean of the masses at their centres (`None` if they are all zero).
+    fn mean(&self) -> Option<f64> {
+        let (mut moment, mut total) = (0.0, 0.0);
+        for (k, m) in self.masses.iter().enumerate() {
+            moment += self.grid.centre(self.first + k as i64) * m.value();
+            total += m.value();
+        }
+        (total > 0.0).then(|| moment / total)
+    }
+
+    /// Drops the outer cells that together hold at most `NEGLIGIBLE_TAIL` of the mass at
+    /// either end.
+    fn trim_tails(&mut self) {
+        let total: f64 = self.masses.iter().map(|m| m.value()).sum();
+        let bound = NEGLIGIBLE_TAIL * total;
+        let cut = |masses: &mut dyn Iterator<Item = &S>| {
+            let mut seen = 0.0;
+            masses
+                .take_while(|m| {
+                    seen += m.value();
+                    seen <= bound
+                })
+                .count()
+        };
+        let low = cut(&mut self.masses.iter());
+        let high = cut(&mut self.masses.iter().rev());
+        if low + high >= self.masses.len() {
+            return;
+        }
+        self.masses.truncate(self.masses.len() - high);
+        self.masses.drain(..low);
+        self.first += low as i64;
+    }
 }
+
+/// The mass a density's far tails may lose, at either end, before its cells are merged to
+/// respect `cell_limit()`: a sum of two `NORMAL1D`s reaches ±12σ of the narrower, whose last
+/// cells hold less than this; merging would add a quarter of a cell's width squared to the
+/// variance every time.
+const NEGLIGIBLE_TAIL: f64 = 1e-9;
 
 impl<S: Scalar> ProbFloat<S> {
     /// All mass on `v`. Panics if `v` is not finite; see [`ProbFloat::try_dirac`].
@@ -222,6 +269,9 @@ impl<S: Scalar> ProbFloat<S> {
             if m.value() < 0.0 {
                 *m = clamp_nonneg(m.clone());
             }
+        }
+        if dense.masses.len() > cell_limit() {
+            dense.trim_tails();
         }
         loop {
             let occupied = dense.masses.iter().filter(|m| m.value() > 0.0).count();
