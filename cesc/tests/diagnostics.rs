@@ -40,3 +40,18 @@ fn warned_programs_compile_with_located_warnings() {
         insta::assert_snapshot!(render(&session.sources, &session.diagnostics));
     });
 }
+
+#[test]
+fn clean_programs_compile_without_diagnostics() {
+    insta::glob!("../../tests/c/clean", "*.{c,ces}", |path| {
+        let text = std::fs::read_to_string(path).unwrap();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let mut session = Session::from_text(name.clone(), Some(path), text);
+        let compiled = session.compile(&Options::default()).is_some();
+        assert!(
+            compiled && session.diagnostics.is_empty(),
+            "{name}:\n{}",
+            render(&session.sources, &session.diagnostics)
+        );
+    });
+}

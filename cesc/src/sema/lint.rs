@@ -90,12 +90,24 @@ impl Lint<'_> {
         }
     }
 
-    /// Warns if two different locals read by `exprs` share an origin.
+    /// Warns if two different locals that `exprs` combine value by value share an origin. A
+    /// part whose value is not probabilistic (`mean(x)`, a cast, a call's result) ends the
+    /// combination: it is checked on its own, so `mean(x) - mean(y)` combines nothing.
     fn combined(&mut self, exprs: &[&Expr]) {
         let mut reads: Vec<(&Expr, u32)> = Vec::new();
+        let mut reductions = Vec::new();
         for e in exprs {
-            prob_local_reads(e, true, &mut reads);
+            combined_reads(e, &mut reads, &mut reductions);
         }
+        if !self.warn_if_shared(&reads) {
+            for r in reductions {
+                self.combined(&[r]);
+            }
+        }
+    }
+
+    /// Warns (once) if two different locals of `reads` share an origin; whether it warned.
+    fn warn_if_shared(&mut self, reads: &[(&Expr, u32)]) -> bool {
         for (i, (later, b)) in reads.iter().enumerate() {
             for (earlier, a) in &reads[..i] {
                 if a == b {
@@ -117,9 +129,10 @@ impl Lint<'_> {
                 )
                 .with_secondary(earlier.span, "combined with this one: enumerate one variable in a probloop, or keep both in a compound, to keep them dependent");
                 self.warnings.push(d);
-                return;
+                return true;
             }
         }
+        false
     }
 
     fn assignments(&mut self, e: &Expr) {
@@ -145,7 +158,7 @@ impl Lint<'_> {
             return;
         }
         let mut reads = Vec::new();
-        prob_local_reads(value, false, &mut reads);
+        prob_local_reads(value, &mut reads);
         let from: BTreeSet<u32> = reads
             .iter()
             .flat_map(|(_, r)| self.origins[*r as usize].iter().copied())
@@ -159,18 +172,37 @@ impl Lint<'_> {
     }
 }
 
-/// The probabilistic locals `e` reads, with where. With `elementwise`, only those it combines
-/// value by value: `#`, `inverse` and `probtrunc` are left out, since combining estimates that
-/// share a prior is what Bayes updates do (eq. 24 divides the shared prior out again).
-fn prob_local_reads<'e>(e: &'e Expr, elementwise: bool, out: &mut Vec<(&'e Expr, u32)>) {
+/// The probabilistic locals that `e` combines value by value, with where; its parts whose
+/// value is not probabilistic go to `reductions`. `#`, `inverse` and `probtrunc` are left
+/// out, since combining estimates that share a prior is what Bayes updates do (eq. 24
+/// divides the shared prior out again).
+fn combined_reads<'e>(e: &'e Expr, out: &mut Vec<(&'e Expr, u32)>, reductions: &mut Vec<&'e Expr>) {
     match &e.kind {
         ExprKind::Local(id) if e.ty.is_probabilistic() => out.push((e, id.0)),
         // The place assigned is written, not read.
-        ExprKind::Assign(_, value) => prob_local_reads(value, elementwise, out),
-        ExprKind::Bayes(..) | ExprKind::Inverse(_) | ExprKind::Trunc(..) if elementwise => {}
+        ExprKind::Assign(_, value) => combined_reads(value, out, reductions),
+        ExprKind::Bayes(..) | ExprKind::Inverse(_) | ExprKind::Trunc(..) => {}
+        _ => {
+            for c in e.children() {
+                if c.ty.is_probabilistic() {
+                    combined_reads(c, out, reductions);
+                } else {
+                    reductions.push(c);
+                }
+            }
+        }
+    }
+}
+
+/// The probabilistic locals `e` reads, with where.
+fn prob_local_reads<'e>(e: &'e Expr, out: &mut Vec<(&'e Expr, u32)>) {
+    match &e.kind {
+        ExprKind::Local(id) if e.ty.is_probabilistic() => out.push((e, id.0)),
+        // The place assigned is written, not read.
+        ExprKind::Assign(_, value) => prob_local_reads(value, out),
         _ => e
             .children()
             .into_iter()
-            .for_each(|c| prob_local_reads(c, elementwise, out)),
+            .for_each(|c| prob_local_reads(c, out)),
     }
 }
