@@ -28,7 +28,7 @@ fn compile_as(path: &Path, form: Form) -> String {
 
 #[test]
 fn generated_rust() {
-    insta::glob!("codegen", "*.c", |path| {
+    insta::glob!("codegen", "*.{c,ces}", |path| {
         insta::assert_snapshot!(compile_to_rust(path));
     });
 }

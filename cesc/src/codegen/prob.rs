@@ -32,6 +32,16 @@ impl Gen<'_> {
     }
 
     /// A mass read where it is used again later.
+    /// A mass as a factor of a probloop's weight: without gradients (a loop whose results
+    /// reach no `<-`) only its value, so that the weight owns no gradient vector.
+    fn weight_factor(&self, mass: &str, gradients: bool) -> String {
+        if self.program.learning && !gradients {
+            format!("{mass}.value()")
+        } else {
+            self.mass_copy(mass)
+        }
+    }
+
     fn mass_copy(&self, mass: &str) -> String {
         if self.program.learning {
             format!("{mass}.clone()")
@@ -440,7 +450,7 @@ impl Gen<'_> {
                 );
                 let header = format!("for ({point}, {mass}) in &{cells} {{");
                 let mass = if self.program.learning {
-                    self.mass_copy(&mass)
+                    self.weight_factor(&mass, l.gradients)
                 } else {
                     format!("*{mass}")
                 };
@@ -463,7 +473,7 @@ impl Gen<'_> {
                 } else {
                     format!("for &({value}, {mass}) in &{cells} {{")
                 };
-                loops.push((header, self.mass_copy(&mass), bind));
+                loops.push((header, self.weight_factor(&mass, l.gradients), bind));
                 if b.place.ty == Type::Prob(ProbTy::Float) {
                     continuous.push(format!("{source}.is_continuous()"));
                 }
@@ -499,12 +509,14 @@ impl Gen<'_> {
             let _ = writeln!(out, "{header}");
         }
         let masses: Vec<String> = outer_weight
-            .map(|w| self.mass_copy(&w))
+            .map(|w| self.weight_factor(&w, l.gradients))
             .into_iter()
             .chain(loops.iter().map(|(_, mass, _)| mass.clone()))
             .collect();
         let weight_value = if masses.is_empty() {
             self.mass("1.0".to_string())
+        } else if self.program.learning && !l.gradients {
+            format!("learn::Dual::constant({})", masses.join(" * "))
         } else {
             masses.join(" * ")
         };

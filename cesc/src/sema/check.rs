@@ -205,6 +205,7 @@ impl<'a> Checker<'a> {
         };
         let mut warnings = self.diagnostics;
         warnings.extend(super::grad::differentiate(&mut program));
+        super::trained::mark_untrained_probloops(&mut program);
         warnings.extend(super::lint::independence(&program));
         Ok((program, warnings))
     }

@@ -98,7 +98,8 @@ fn with_grad(ty: &Type) -> Type {
     }
 }
 
-fn root_local(place: &Expr) -> Option<LocalId> {
+/// The local a place belongs to; `None` for a global or memory behind a pointer.
+pub(super) fn root_local(place: &Expr) -> Option<LocalId> {
     match &place.kind {
         ExprKind::Local(id) => Some(*id),
         ExprKind::Index(base, _) | ExprKind::Member(base, _) | ExprKind::Marginal(base, _) => {

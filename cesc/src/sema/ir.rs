@@ -111,6 +111,9 @@ pub struct ProbLoop {
     pub body: Block,
     /// A lifted statement: every iteration contributes every out-variable, assigned or not.
     pub implicit: bool,
+    /// Its weights carry gradients: a result may reach a `<-` (see `sema::trained`). Always
+    /// set by the checker; cleared afterwards where no result can.
+    pub gradients: bool,
 }
 
 /// A probabilistic place and the conventional local that stands for it inside a probloop body.

@@ -5,6 +5,7 @@ pub mod check;
 pub mod grad;
 pub mod ir;
 pub mod lint;
+pub mod trained;
 pub mod types;
 
 pub use check::check;

@@ -1010,6 +1010,7 @@ impl Checker<'_> {
             private,
             body,
             implicit,
+            gradients: true,
         }))
     }
 
