@@ -215,7 +215,16 @@ impl<V: Value, S: Scalar> AtomBuffer<V, S> {
     }
 
     /// Adds an entry; true if that triggered a merge (so `entries` is now sorted and unique).
+    /// A value equal to the last one is added to it at once: a probloop's results often take
+    /// one value over a run of iterations (a controller's command), and then the buffer stays
+    /// short.
     pub fn push(&mut self, v: V, m: S) -> bool {
+        if let Some((last, mass)) = self.entries.last_mut() {
+            if *last == v {
+                *mass = std::mem::replace(mass, S::zero()) + m;
+                return false;
+            }
+        }
         self.entries.push((v, m));
         if self.entries.len() < self.merge_at {
             return false;

@@ -122,6 +122,19 @@ fn axis_of<S: Scalar>(marginal: &Marginal<S>) -> Axis<S> {
     (grid, keys)
 }
 
+impl Compound<f64> {
+    /// The same distribution with masses of another scalar type, as constants.
+    pub fn lifted<T: Scalar>(self) -> Compound<T> {
+        Compound {
+            kinds: self.kinds,
+            grids: self.grids,
+            widths: self.widths,
+            points: self.points,
+            masses: self.masses.into_iter().map(T::from_f64).collect(),
+        }
+    }
+}
+
 impl<S: Scalar> Compound<S> {
     /// All mass on `point`. Panics if the lengths differ or a coordinate is not finite; see
     /// [`Compound::try_dirac`].

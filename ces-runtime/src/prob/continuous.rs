@@ -138,6 +138,21 @@ impl<S: Scalar> Dense<S> {
 /// variance every time.
 const NEGLIGIBLE_TAIL: f64 = 1e-9;
 
+impl ProbFloat<f64> {
+    /// The same distribution with masses of another scalar type, as constants (the results
+    /// of a probloop that computes no gradients, in a program that learns).
+    pub fn lifted<T: Scalar>(self) -> ProbFloat<T> {
+        ProbFloat {
+            cells: self
+                .cells
+                .into_iter()
+                .map(|(v, m)| (v, T::from_f64(m)))
+                .collect(),
+            width: self.width,
+        }
+    }
+}
+
 impl<S: Scalar> ProbFloat<S> {
     /// All mass on `v`. Panics if `v` is not finite; see [`ProbFloat::try_dirac`].
     pub fn dirac(v: f64) -> Self {

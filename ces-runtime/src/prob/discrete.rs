@@ -15,6 +15,19 @@ pub struct ProbInt<S = f64> {
     atoms: Vec<(i64, S)>,
 }
 
+impl ProbInt<f64> {
+    /// The same distribution with masses of another scalar type, as constants.
+    pub fn lifted<T: Scalar>(self) -> ProbInt<T> {
+        ProbInt {
+            atoms: self
+                .atoms
+                .into_iter()
+                .map(|(v, m)| (v, T::from_f64(m)))
+                .collect(),
+        }
+    }
+}
+
 impl<S: Scalar> ProbInt<S> {
     /// All mass on `v`: `x = 2;` and `(probint) i`.
     pub fn dirac(v: i64) -> Self {

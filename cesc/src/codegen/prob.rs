@@ -33,7 +33,7 @@ impl Gen<'_> {
 
     /// A mass read where it is used again later.
     /// A mass as a factor of a probloop's weight: without gradients (a loop whose results
-    /// reach no `<-`) only its value, so that the weight owns no gradient vector.
+    /// reach no `<-`) only its value, so that the loop runs on plain numbers.
     fn weight_factor(&self, mass: &str, gradients: bool) -> String {
         if self.program.learning && !gradients {
             format!("{mass}.value()")
@@ -508,19 +508,21 @@ impl Gen<'_> {
         for (header, _, _) in &loops {
             let _ = writeln!(out, "{header}");
         }
+        // A loop without gradients runs on plain numbers, and so does any loop inside it (the
+        // flag is the same for both: see `sema::trained`).
+        let plain = self.program.learning && !l.gradients;
         let masses: Vec<String> = outer_weight
-            .map(|w| self.weight_factor(&w, l.gradients))
+            .map(|w| if plain { w } else { self.mass_copy(&w) })
             .into_iter()
             .chain(loops.iter().map(|(_, mass, _)| mass.clone()))
             .collect();
-        let weight_value = if masses.is_empty() {
-            self.mass("1.0".to_string())
-        } else if self.program.learning && !l.gradients {
-            format!("learn::Dual::constant({})", masses.join(" * "))
-        } else {
-            masses.join(" * ")
+        let (weight_type, weight_value) = match (plain, masses.is_empty()) {
+            (true, true) => ("f64", "1.0".to_string()),
+            (true, false) => ("f64", masses.join(" * ")),
+            (false, true) => (self.mass_type(), self.mass("1.0".to_string())),
+            (false, false) => (self.mass_type(), masses.join(" * ")),
         };
-        let _ = writeln!(out, "let {weight}: {} = {weight_value};", self.mass_type());
+        let _ = writeln!(out, "let {weight}: {weight_type} = {weight_value};");
         for id in &l.private {
             let n = name(*id);
             let _ = writeln!(out, "let mut {n} = {n};");
@@ -585,7 +587,9 @@ impl Gen<'_> {
             };
             let mut prelude = String::new();
             let place = self.place(&b.place, s, &mut prelude).text;
-            let finish = self.fallible(format!("{acc}.finish({arg})")).text;
+            // Plain masses become the place's (constant) dual ones.
+            let lift = if plain { ".map(|d| d.lifted())" } else { "" };
+            let finish = self.fallible(format!("{acc}.finish({arg}){lift}")).text;
             let assign = format!("{prelude}{place} = {finish};");
             let assign = if needs_unsafe(&b.place, self.program) {
                 format!("unsafe {{ {assign} }}")
