@@ -13,6 +13,19 @@ ces_runtime::include_ces!(ball);
 ces_runtime::include_ces!(markov_localization);
 
 fn main() {
+    // A runtime fault ends a method's run as a panic, which the evaluation catches and this
+    // report prints with the method's figures ("ended by"); Rust's hook would print it first,
+    // as a crash.
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let fault = info
+            .payload()
+            .downcast_ref::<String>()
+            .is_some_and(|m| m.contains(": runtime error: "));
+        if !fault {
+            default_hook(info);
+        }
+    }));
     if std::env::var_os("CES_WORLD").is_none() {
         let world = concat!(
             env!("CARGO_MANIFEST_DIR"),
