@@ -200,37 +200,20 @@ fn sum_of_densities<S: Scalar>(x: &ProbFloat<S>, y: &ProbFloat<S>) -> Result<Pro
     // No cells are added for the kernel to spread into: a sum of two fresh densities then
     // keeps within `cell_limit()`, where one more cell would merge them all in pairs.
     let c = S::convolve(&a.masses, &b.masses);
-    let grid = Grid {
-        origin: a.grid.centre(a.first) + b.grid.centre(b.first),
-        width,
-    };
-    let wanted = x.variance().value() + y.variance().value();
-    let centres = centres_variance(&c, &grid);
-    let epsilon =
-        ((wanted - centres - width * width / 12.0) / (2.0 * width * width)).clamp(0.0, 0.25);
     let mut dense = Dense {
-        grid,
+        grid: Grid {
+            origin: a.grid.centre(a.first) + b.grid.centre(b.first),
+            width,
+        },
         first: 0,
         masses: c,
     };
+    let wanted = x.value_moments().1 + y.value_moments().1;
+    let centres = dense.centre_moments().map_or(0.0, |(_, variance)| variance);
+    let epsilon =
+        ((wanted - centres - width * width / 12.0) / (2.0 * width * width)).clamp(0.0, 0.25);
     spread(&mut dense, epsilon);
     ProbFloat::from_dense(dense)
-}
-
-/// The variance of masses placed at their cells' centres.
-fn centres_variance<S: Scalar>(masses: &[S], grid: &Grid) -> f64 {
-    let (mut total, mut sum, mut squares) = (0.0, 0.0, 0.0);
-    for (k, m) in masses.iter().enumerate() {
-        let (v, m) = (grid.centre(k as i64), m.value());
-        total += m;
-        sum += m * v;
-        squares += m * v * v;
-    }
-    if total <= 0.0 {
-        return 0.0;
-    }
-    let mean = sum / total;
-    (squares / total - mean * mean).max(0.0)
 }
 
 /// Each cell gives `epsilon` of its mass to either neighbour (a kernel of variance `2εw²`);
@@ -259,9 +242,9 @@ fn shifted_and_spread<S: Scalar>(
     wide: &ProbFloat<S>,
     narrow: &ProbFloat<S>,
 ) -> Result<ProbFloat<S>, Fault> {
-    let shift = narrow.mean().value();
+    let (shift, variance) = narrow.value_moments();
     let mut dense = wide.affine(|v| v + shift, 1.0)?.to_dense();
     let w = dense.grid.width;
-    spread(&mut dense, narrow.variance().value() / (2.0 * w * w));
+    spread(&mut dense, variance / (2.0 * w * w));
     ProbFloat::from_dense(dense)
 }

@@ -99,12 +99,23 @@ impl<S: Scalar> Dense<S> {
 
     /// The mean of the masses at their centres (`None` if they are all zero).
     fn mean(&self) -> Option<f64> {
-        let (mut moment, mut total) = (0.0, 0.0);
+        self.centre_moments().map(|(mean, _)| mean)
+    }
+
+    /// Mean and variance of the masses (values only, normalised) placed at their cells'
+    /// centres; `None` if they are all zero.
+    pub(crate) fn centre_moments(&self) -> Option<(f64, f64)> {
+        let (mut total, mut sum, mut squares) = (0.0, 0.0, 0.0);
         for (k, m) in self.masses.iter().enumerate() {
-            moment += self.grid.centre(self.first + k as i64) * m.value();
-            total += m.value();
+            let (v, m) = (self.grid.centre(self.first + k as i64), m.value());
+            total += m;
+            sum += m * v;
+            squares += m * v * v;
         }
-        (total > 0.0).then(|| moment / total)
+        (total > 0.0).then(|| {
+            let mean = sum / total;
+            (mean, (squares / total - mean * mean).max(0.0))
+        })
     }
 
     /// Drops the outer cells that together hold at most `NEGLIGIBLE_TAIL` of the mass at
@@ -472,19 +483,28 @@ impl<S: Scalar> ProbFloat<S> {
         // mean by up to half a cell (all of a distribution narrower than a cell lands on one
         // centre): in a sum that bias adds up, step after step. The grid is shifted so that
         // the mean stays the same.
-        let (mut moment, mut total) = (0.0, 0.0);
-        for (k, m) in dense.masses.iter().enumerate() {
-            moment += dense.grid.centre(dense.first + k as i64) * m.value();
-            total += m.value();
-        }
-        if total > 0.0 {
-            dense.grid.origin += self.mean().value() - moment / total;
+        if let Some(moved) = dense.mean() {
+            dense.grid.origin += self.value_moments().0 - moved;
         }
         Ok(dense)
     }
 
     pub fn mean(&self) -> S {
         atoms::moments(&self.cells, self.width).0
+    }
+
+    /// [`Self::mean`] and [`Self::variance`] of the masses' values alone, for decisions about
+    /// the representation that take no derivatives (so none are computed).
+    pub(crate) fn value_moments(&self) -> (f64, f64) {
+        let mean = self
+            .cells
+            .iter()
+            .fold(0.0, |acc, (v, m)| acc + m.value() * v);
+        let spread = self.cells.iter().fold(0.0, |acc, (v, m)| {
+            let d = v - mean;
+            acc + m.value() * d * d
+        });
+        (mean, spread + self.width * self.width / 12.0)
     }
 
     /// The variance of the distribution as represented: for a density it includes each cell's

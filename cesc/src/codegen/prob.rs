@@ -32,10 +32,10 @@ impl Gen<'_> {
     }
 
     /// A mass read where it is used again later.
-    /// A mass as a factor of a probloop's weight: without gradients (a loop whose results
-    /// reach no `<-`) only its value, so that the loop runs on plain numbers.
-    fn weight_factor(&self, mass: &str, gradients: bool) -> String {
-        if self.program.learning && !gradients {
+    /// A mass as a factor of a probloop's weight: in a `plain` loop (one whose results reach
+    /// no `<-`) only its value, so that the loop runs on plain numbers.
+    fn weight_factor(&self, mass: &str, plain: bool) -> String {
+        if plain {
             format!("{mass}.value()")
         } else {
             self.mass_copy(mass)
@@ -411,6 +411,9 @@ impl Gen<'_> {
     /// with the product of the masses as its weight, and accumulators for the outputs.
     pub(super) fn probloop(&mut self, l: &ProbLoop, scope: &FnScope, out: &mut String) {
         let s = Some(scope);
+        // A loop without gradients runs on plain numbers, and so does any loop inside it (the
+        // flag is the same for both: see `sema::trained`).
+        let plain = self.program.learning && !l.gradients;
         let depth = self.prob_frames.len();
         let weight = format!("weight{depth}_");
         let outer_weight = self.prob_frames.last().map(|f| f.weight.clone());
@@ -450,7 +453,7 @@ impl Gen<'_> {
                 );
                 let header = format!("for ({point}, {mass}) in &{cells} {{");
                 let mass = if self.program.learning {
-                    self.weight_factor(&mass, l.gradients)
+                    self.weight_factor(&mass, plain)
                 } else {
                     format!("*{mass}")
                 };
@@ -473,7 +476,7 @@ impl Gen<'_> {
                 } else {
                     format!("for &({value}, {mass}) in &{cells} {{")
                 };
-                loops.push((header, self.weight_factor(&mass, l.gradients), bind));
+                loops.push((header, self.weight_factor(&mass, plain), bind));
                 if b.place.ty == Type::Prob(ProbTy::Float) {
                     continuous.push(format!("{source}.is_continuous()"));
                 }
@@ -508,19 +511,18 @@ impl Gen<'_> {
         for (header, _, _) in &loops {
             let _ = writeln!(out, "{header}");
         }
-        // A loop without gradients runs on plain numbers, and so does any loop inside it (the
-        // flag is the same for both: see `sema::trained`).
-        let plain = self.program.learning && !l.gradients;
         let masses: Vec<String> = outer_weight
             .map(|w| if plain { w } else { self.mass_copy(&w) })
             .into_iter()
             .chain(loops.iter().map(|(_, mass, _)| mass.clone()))
             .collect();
-        let (weight_type, weight_value) = match (plain, masses.is_empty()) {
-            (true, true) => ("f64", "1.0".to_string()),
-            (true, false) => ("f64", masses.join(" * ")),
-            (false, true) => (self.mass_type(), self.mass("1.0".to_string())),
-            (false, false) => (self.mass_type(), masses.join(" * ")),
+        let weight_type = if plain { "f64" } else { self.mass_type() };
+        let weight_value = if !masses.is_empty() {
+            masses.join(" * ")
+        } else if plain {
+            "1.0".to_string()
+        } else {
+            self.mass("1.0".to_string())
         };
         let _ = writeln!(out, "let {weight}: {weight_type} = {weight_value};");
         for id in &l.private {
