@@ -12,7 +12,7 @@ use ces_runtime::prob::{
     self, mixture, set_resolution, Cmp, DimKind, Fault, Marginal, DEFAULT_RESOLUTION,
 };
 use proptest::prelude::*;
-use proptest::test_runner::Config;
+use proptest::test_runner::{Config, RngSeed};
 
 // Masses are `f64` here; the aliases fix the `Scalar` parameter for type inference.
 type ProbInt = prob::ProbInt<f64>;
@@ -27,12 +27,25 @@ const EXACT: f64 = 1e-12;
 /// Tolerance of the total mass of a distribution.
 const NORMALISED: f64 = 1e-9;
 
+/// `cases` cases from a fixed seed, so that a CI run repeats the last; `PROPTEST_CASES` and
+/// `PROPTEST_RNG_SEED` in the environment explore further.
 fn config(cases: u32) -> Config {
+    let env = Config::default();
+    let set = |var: &str| std::env::var_os(var).is_some();
     Config {
-        cases,
+        cases: if set("PROPTEST_CASES") {
+            env.cases
+        } else {
+            cases
+        },
+        rng_seed: if set("PROPTEST_RNG_SEED") {
+            env.rng_seed
+        } else {
+            RngSeed::Fixed(1998)
+        },
         // Shrunk failures are printed; no regression files are written into the source tree.
         failure_persistence: None,
-        ..Config::default()
+        ..env
     }
 }
 
@@ -1069,6 +1082,71 @@ fn valid_int(r: &Result<ProbInt, Fault>) {
     }
 }
 
+/// Every float operation on `a` and `b` gives a fault or a valid distribution.
+fn float_operations_are_valid(a: &FloatSpec, b: &FloatSpec, resolution: i64, t: f64, bnd: f64) {
+    let _reset = ResolutionGuard::set(resolution);
+    let (x, y) = (a.build(), b.build());
+    valid_float(&x);
+    valid_float(&y);
+    let (Ok(x), Ok(y)) = (x, y) else { return };
+    for r in [
+        x.add(&y),
+        x.sub(&y),
+        x.mul(&y),
+        x.div(&y),
+        x.bayes(&y),
+        y.bayes(&x),
+    ] {
+        valid_float(&r);
+    }
+    valid_float(&x.map2(&y, |u, v| u * v + t));
+    valid_float(&Ok(x.neg()));
+    valid_float(&x.map(|v| v * t));
+    valid_float(&x.trunc(bnd));
+    valid_float(&x.inverse());
+    valid_int(&x.to_int());
+    for cmp in CMPS {
+        check_int(&x.compare(&y, cmp));
+        if let Ok(p) = x.prob(cmp, t) {
+            assert!((0.0..=1.0 + NORMALISED).contains(&p), "prob {}", p);
+        }
+    }
+    let index = ProbInt::from_list(&[(0, 0.5), (1, 0.5)]).unwrap();
+    valid_float(&mixture(&index, &[x.clone(), y.clone()]));
+    let mut acc = FloatAccum::new();
+    for &(u, p) in x.support().to_vec().iter() {
+        for &(v, q) in y.support().to_vec().iter() {
+            acc.add(u + v * t, p * q);
+        }
+    }
+    valid_float(&acc.finish(x.is_continuous() || y.is_continuous()));
+    let joint = Compound::independent(vec![Marginal::Float(x.clone()), Marginal::Float(y.clone())]);
+    if let Ok(joint) = &joint {
+        check_compound(joint);
+        let results = [joint.bayes(joint), joint.trunc(bnd), joint.inverse()];
+        for c in results.iter().flatten() {
+            check_compound(c);
+        }
+        for d in 0..2 {
+            valid_float(&Ok(joint.marginal(d).into_float()));
+        }
+    }
+}
+
+/// Cases `no_operation_yields_nan` found. A mixture of two ranges near the largest double: a
+/// coarsened grid's origin was so far from the range that its index overflowed.
+#[test]
+fn operations_near_the_largest_double() {
+    let a = FloatSpec::Uniform(-f64::MAX, 0.0);
+    let b = FloatSpec::Uniform(-1e300, 0.0);
+    float_operations_are_valid(&a, &b, 1, 0.0, 0.0);
+    // The comparison of two cells of widths near the largest double squared one of them: its
+    // probabilities came out infinite or NaN and the outcome had no mass.
+    let a = FloatSpec::Normal(1e-300, f64::MAX);
+    let b = FloatSpec::Uniform(f64::MIN_POSITIVE, f64::MAX);
+    float_operations_are_valid(&a, &b, 1, 0.0, 0.0);
+}
+
 proptest! {
     // Operands of wildly different scales make mixtures build `MAX_SPAN`-cell intermediates
     // (about a second each in a debug build), hence the modest count.
@@ -1082,47 +1160,7 @@ proptest! {
         t in extreme_value(),
         bnd in prop_oneof![bound(), extreme_value()],
     ) {
-        let _reset = ResolutionGuard::set(resolution);
-        let (x, y) = (a.build(), b.build());
-        valid_float(&x);
-        valid_float(&y);
-        let (Ok(x), Ok(y)) = (x, y) else { return Ok(()) };
-        for r in [x.add(&y), x.sub(&y), x.mul(&y), x.div(&y), x.bayes(&y), y.bayes(&x)] {
-            valid_float(&r);
-        }
-        valid_float(&x.map2(&y, |u, v| u * v + t));
-        valid_float(&Ok(x.neg()));
-        valid_float(&x.map(|v| v * t));
-        valid_float(&x.trunc(bnd));
-        valid_float(&x.inverse());
-        valid_int(&x.to_int());
-        for cmp in CMPS {
-            check_int(&x.compare(&y, cmp));
-            if let Ok(p) = x.prob(cmp, t) {
-                prop_assert!((0.0..=1.0 + NORMALISED).contains(&p), "prob {}", p);
-            }
-        }
-        let index = ProbInt::from_list(&[(0, 0.5), (1, 0.5)]).unwrap();
-        valid_float(&mixture(&index, &[x.clone(), y.clone()]));
-        let mut acc = FloatAccum::new();
-        for &(u, p) in x.support().to_vec().iter() {
-            for &(v, q) in y.support().to_vec().iter() {
-                acc.add(u + v * t, p * q);
-            }
-        }
-        valid_float(&acc.finish(x.is_continuous() || y.is_continuous()));
-        let joint =
-            Compound::independent(vec![Marginal::Float(x.clone()), Marginal::Float(y.clone())]);
-        if let Ok(joint) = &joint {
-            check_compound(joint);
-            let results = [joint.bayes(joint), joint.trunc(bnd), joint.inverse()];
-            for c in results.iter().flatten() {
-                check_compound(c);
-            }
-            for d in 0..2 {
-                valid_float(&Ok(joint.marginal(d).into_float()));
-            }
-        }
+        float_operations_are_valid(&a, &b, resolution, t, bnd);
     }
 
     #[test]

@@ -47,6 +47,10 @@ pub(crate) fn less_of_cells(x: f64, wx: f64, y: f64, wy: f64) -> f64 {
     if wy == 0.0 {
         return (d / wx).clamp(0.0, 1.0);
     }
+    // In units of the larger width every quantity below is at most 2: squares and sums of
+    // widths near the largest double do not overflow.
+    let unit = wx.max(wy);
+    let (d, wx, wy) = (d / unit, wx / unit, wy / unit);
     // G(s) = ∫_{-∞}^{s} P(X - x < t) dt, so P(X < Y) = (G(d + wy) - G(d)) / wy.
     let g = |s: f64| {
         if s <= 0.0 {

@@ -85,19 +85,27 @@ pub(crate) fn mix_floats<S: Scalar>(
     if !span.is_finite() {
         return Err(Fault::NotFinite);
     }
+    let fresh = || {
+        let width = (hi - lo) / MAX_SPAN as f64;
+        Grid {
+            origin: lo + width / 2.0,
+            width,
+        }
+    };
     if span > MAX_SPAN as f64 {
         let factor = (span / MAX_SPAN as f64).ceil();
+        // Beyond 2⁵² (the factor would saturate as an integer) alignment with the finest grid
+        // means nothing: a fresh grid over the whole range.
         grid = if factor < (1u64 << 52) as f64 {
             grid.coarsen(factor as i64)
         } else {
-            // Beyond 2⁵² (the factor would saturate as an integer) alignment with the finest
-            // grid means nothing: a fresh grid over the whole range.
-            let width = (hi - lo) / MAX_SPAN as f64;
-            Grid {
-                origin: lo + width / 2.0,
-                width,
-            }
+            fresh()
         };
+    }
+    // Near the largest doubles a coarsened grid's origin can lie so far from the range that
+    // the distance overflows (an index of ±∞); a grid starting at the range cannot.
+    if !(lo - grid.origin).is_finite() || !(hi - grid.origin).is_finite() {
+        grid = fresh();
     }
     let mut dense = Dense::zeros(grid, grid.index(lo) - 1, grid.index(hi) + 1);
     for (w, d) in weighted {
