@@ -442,15 +442,7 @@ impl Gen<'_> {
                 );
                 let point = format!("{dual}_point_");
                 let mass = format!("{dual}_mass_");
-                let bind = format!(
-                    "let {m}{dual} = {}::from_point({point});",
-                    self.dual_name(*id),
-                    m = if locals[b.dual.0 as usize].mutable {
-                        "mut "
-                    } else {
-                        ""
-                    }
-                );
+                let bind = format!("{dual} = {}::from_point({point});", self.dual_name(*id));
                 let header = format!("for ({point}, {mass}) in &{cells} {{");
                 let mass = if self.program.learning {
                     self.weight_factor(&mass, plain)
@@ -464,12 +456,7 @@ impl Gen<'_> {
                 let value = format!("{dual}_value_");
                 let mass = format!("{dual}_mass_");
                 let dual_ty = self.ty(&locals[b.dual.0 as usize].ty);
-                let m = if locals[b.dual.0 as usize].mutable {
-                    "mut "
-                } else {
-                    ""
-                };
-                let bind = format!("let {m}{dual}: {dual_ty} = {value} as {dual_ty};");
+                let bind = format!("{dual}: {dual_ty} = {value} as {dual_ty};");
                 // Dual masses are not `Copy`: the cells are borrowed and the masses cloned.
                 let header = if self.program.learning {
                     format!("for ({value}, {mass}) in {cells}.iter().map(|(v, m)| (*v, m)) {{")
@@ -508,29 +495,58 @@ impl Gen<'_> {
         if loops.is_empty() {
             out.push_str("{\n");
         }
-        for (header, _, _) in &loops {
-            let _ = writeln!(out, "{header}");
-        }
-        let masses: Vec<String> = outer_weight
-            .map(|w| if plain { w } else { self.mass_copy(&w) })
-            .into_iter()
-            .chain(loops.iter().map(|(_, mass, _)| mass.clone()))
-            .collect();
+        // Each level's weight is the product of the enclosing level's and its own mass.
         let weight_type = if plain { "f64" } else { self.mass_type() };
-        let weight_value = if !masses.is_empty() {
-            masses.join(" * ")
-        } else if plain {
-            "1.0".to_string()
-        } else {
-            self.mass("1.0".to_string())
-        };
-        let _ = writeln!(out, "let {weight}: {weight_type} = {weight_value};");
+        let mut partial = outer_weight.map(|w| if plain { w } else { self.mass_copy(&w) });
+        let invariant = &l.invariant;
+        for (level, (header, mass, _)) in loops.iter().enumerate() {
+            if level == invariant.level {
+                self.invariant_stmts(l, scope, &loops, out);
+            }
+            let _ = writeln!(out, "{header}");
+            let innermost = level + 1 == loops.len();
+            if partial.is_none() && !innermost {
+                // The outermost mass is its own weight.
+                partial = Some(mass.clone());
+                continue;
+            }
+            let level_weight = if innermost {
+                weight.clone()
+            } else {
+                format!("{}_weight{depth}_", name(l.ins[level].dual))
+            };
+            let value = match &partial {
+                Some(p) => format!("{p} * {mass}"),
+                None => mass.clone(),
+            };
+            let _ = writeln!(out, "let {level_weight}: {weight_type} = {value};");
+            partial = Some(if plain {
+                level_weight
+            } else {
+                self.mass_copy(&level_weight)
+            });
+        }
+        if loops.is_empty() {
+            let one = if plain {
+                "1.0".to_string()
+            } else {
+                self.mass("1.0".to_string())
+            };
+            let value = partial.unwrap_or(one);
+            let _ = writeln!(out, "let {weight}: {weight_type} = {value};");
+        }
         for id in &l.private {
             let n = name(*id);
             let _ = writeln!(out, "let mut {n} = {n};");
         }
-        for (_, _, bind) in &loops {
-            let _ = writeln!(out, "{bind}");
+        for (position, (b, (_, _, bind))) in l.ins.iter().zip(&loops).enumerate() {
+            let mutable = locals[b.dual.0 as usize].mutable;
+            // The invariant statements' inputs are bound already, unless the body changes them.
+            if position < invariant.level && invariant.stmts > 0 && !mutable {
+                continue;
+            }
+            let m = if mutable { "mut " } else { "" };
+            let _ = writeln!(out, "let {m}{bind}");
         }
         let mut flagged = Vec::new();
         for (b, acc) in l.outs.iter().zip(&accumulators) {
@@ -554,8 +570,7 @@ impl Gen<'_> {
             weight: weight.clone(),
             flagged,
         });
-        let body = self.block(&l.body, scope);
-        out.push_str(&body);
+        self.block_stmts(&l.body.stmts[l.invariant.stmts..], scope, out);
         if l.implicit {
             for (b, acc) in l.outs.iter().zip(&accumulators) {
                 let record = record(&name(b.dual), &b.place.ty, acc, &self.mass_copy(&weight));
@@ -601,6 +616,32 @@ impl Gen<'_> {
             let _ = writeln!(out, "{assign}");
         }
         out.push_str("}\n");
+    }
+}
+
+impl Gen<'_> {
+    /// The statements at the start of a probloop's body that read only the inputs whose loops
+    /// are open (see `sema::hoist`), on copies of what they write.
+    fn invariant_stmts(
+        &mut self,
+        l: &ProbLoop,
+        scope: &FnScope,
+        loops: &[(String, String, String)],
+        out: &mut String,
+    ) {
+        let invariant = &l.invariant;
+        if invariant.stmts == 0 {
+            return;
+        }
+        let locals = &scope.function.locals;
+        for id in &invariant.private {
+            let n = rust_name(&locals[id.0 as usize].name);
+            let _ = writeln!(out, "let mut {n} = {n};");
+        }
+        for (_, _, bind) in &loops[..invariant.level] {
+            let _ = writeln!(out, "let {bind}");
+        }
+        self.block_stmts(&l.body.stmts[..invariant.stmts], scope, out);
     }
 }
 

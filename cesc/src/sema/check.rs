@@ -207,6 +207,7 @@ impl<'a> Checker<'a> {
         warnings.extend(super::grad::differentiate(&mut program));
         super::trained::mark_untrained_probloops(&mut program);
         warnings.extend(super::lint::independence(&program));
+        super::hoist::hoist_invariants(&mut program);
         Ok((program, warnings))
     }
 

@@ -16,8 +16,9 @@ use super::ir::*;
 use super::types::Type;
 use crate::diagnostic::Diagnostic;
 
-/// Math functions of the C library that carry gradients through their arguments.
-const DIFFERENTIABLE_MATH: &[&str] = &[
+/// Math functions of the C library that carry gradients through their arguments (pure
+/// functions of them).
+pub(super) const DIFFERENTIABLE_MATH: &[&str] = &[
     "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log",
     "log10", "sqrt", "pow", "fabs", "floor", "ceil", "fmod",
 ];

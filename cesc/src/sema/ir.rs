@@ -114,6 +114,18 @@ pub struct ProbLoop {
     /// Its weights carry gradients: a result may reach a `<-` (see `sema::trained`). Always
     /// set by the checker; cleared afterwards where no result can.
     pub gradients: bool,
+    /// The statements at the start of `body` that run once per combination of the first
+    /// inputs only (see `sema::hoist`). Nothing until that pass has run.
+    pub invariant: Invariant,
+}
+
+/// The first `stmts` statements of a probloop's body read no input after the first `level`
+/// of its `ins`, and they alone write `private` (locals the loop works on a copy of).
+#[derive(Clone, Debug, Default)]
+pub struct Invariant {
+    pub stmts: usize,
+    pub level: usize,
+    pub private: Vec<LocalId>,
 }
 
 /// A probabilistic place and the conventional local that stands for it inside a probloop body.
@@ -498,6 +510,33 @@ pub fn walk_probloops(stmts: &[Stmt], f: &mut impl FnMut(&ProbLoop)) {
             f(l)
         }
     });
+}
+
+/// Every probloop in `stmts`, nested ones included, outermost first, to be changed.
+pub fn walk_probloops_mut(stmts: &mut [Stmt], f: &mut impl FnMut(&mut ProbLoop)) {
+    for s in stmts {
+        match &mut s.kind {
+            StmtKind::Block(b) => walk_probloops_mut(&mut b.stmts, f),
+            StmtKind::If(_, then, otherwise) => {
+                walk_probloops_mut(&mut then.stmts, f);
+                if let Some(b) = otherwise {
+                    walk_probloops_mut(&mut b.stmts, f);
+                }
+            }
+            StmtKind::Loop(l) => walk_probloops_mut(&mut l.body.stmts, f),
+            StmtKind::Switch(sw) => {
+                walk_probloops_mut(&mut sw.decls, f);
+                for arm in &mut sw.arms {
+                    walk_probloops_mut(&mut arm.body, f);
+                }
+            }
+            StmtKind::ProbLoop(l) => {
+                f(l);
+                walk_probloops_mut(&mut l.body.stmts, f);
+            }
+            _ => {}
+        }
+    }
 }
 
 /// Every statement in `stmts`, nested ones included, each before those inside it.

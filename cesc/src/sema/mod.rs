@@ -3,6 +3,7 @@
 
 pub mod check;
 pub mod grad;
+pub mod hoist;
 pub mod ir;
 pub mod lint;
 pub mod trained;

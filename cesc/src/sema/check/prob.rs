@@ -1011,6 +1011,7 @@ impl Checker<'_> {
             body,
             implicit,
             gradients: true,
+            invariant: Invariant::default(),
         }))
     }
 
