@@ -93,8 +93,10 @@ impl Dual {
     }
 
     /// As [`Dual::add_gradient`], moving `other`'s vectors where this has none of them.
+    #[inline]
     fn add_gradient_owned(&mut self, c: f64, other: Dual) {
-        if c == 0.0 {
+        // Constants (every mass of a program run frozen) take the first exit.
+        if c == 0.0 || other.grads.is_empty() {
             return;
         }
         if self.grads.is_empty() {
@@ -129,6 +131,7 @@ impl Dual {
     }
 
     /// The result of a function with derivative `derivative` at `self`, which is `value`.
+    #[inline]
     fn chain(mut self, value: f64, derivative: f64) -> Dual {
         self.value = value;
         if !self.grads.is_empty() {
@@ -138,6 +141,7 @@ impl Dual {
     }
 
     /// The result of a function of `(self, other)` with partial derivatives `da` and `db`.
+    #[inline]
     fn chain2(self, other: Dual, value: f64, da: f64, db: f64) -> Dual {
         let mut out = self.chain(value, da);
         out.add_gradient_owned(db, other);
@@ -286,6 +290,7 @@ impl From<f64> for Dual {
 
 impl Add for Dual {
     type Output = Dual;
+    #[inline]
     fn add(mut self, rhs: Dual) -> Dual {
         self.value += rhs.value;
         self.add_gradient_owned(1.0, rhs);
@@ -295,6 +300,7 @@ impl Add for Dual {
 
 impl Sub for Dual {
     type Output = Dual;
+    #[inline]
     fn sub(mut self, rhs: Dual) -> Dual {
         self.value -= rhs.value;
         self.add_gradient_owned(-1.0, rhs);
@@ -304,6 +310,7 @@ impl Sub for Dual {
 
 impl Mul for Dual {
     type Output = Dual;
+    #[inline]
     fn mul(self, rhs: Dual) -> Dual {
         let (a, b) = (self.value, rhs.value);
         self.chain2(rhs, a * b, b, a)

@@ -91,12 +91,19 @@ impl<S: Scalar> FloatAccum<S> {
     }
 
     #[inline]
-    pub fn add(&mut self, value: f64, weight: S) {
-        // The hot path, small enough to inline into the probloop body.
-        if let FloatState::Binned(bins) = &mut self.state {
-            if value.is_finite() && weight.is_finite() {
-                bins.add(value, weight);
-                return;
+    pub fn add(&mut self, value: f64, mut weight: S) {
+        // The hot paths, small enough to inline into the probloop body: a value binned, or
+        // one of the few a controller's command takes (see `AtomBuffer::push`).
+        if value.is_finite() && weight.is_finite() {
+            match &mut self.state {
+                FloatState::Binned(bins) => {
+                    bins.add(value, weight);
+                    return;
+                }
+                FloatState::Exact(buffer) => match buffer.add_to_recent(value + 0.0, weight) {
+                    Ok(()) => return,
+                    Err(w) => weight = w,
+                },
             }
         }
         self.add_rest(value, weight);

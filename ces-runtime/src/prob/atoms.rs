@@ -206,6 +206,9 @@ pub(crate) struct AtomBuffer<V, S> {
 /// Raw entries buffered before the first merge.
 pub(crate) const FIRST_MERGE: usize = 4096;
 
+/// How many of the last entries a new one is compared with.
+const RECENT: usize = 4;
+
 impl<V: Value, S: Scalar> AtomBuffer<V, S> {
     pub fn new() -> Self {
         AtomBuffer {
@@ -215,16 +218,13 @@ impl<V: Value, S: Scalar> AtomBuffer<V, S> {
     }
 
     /// Adds an entry; true if that triggered a merge (so `entries` is now sorted and unique).
-    /// A value equal to the last one is added to it at once: a probloop's results often take
-    /// one value over a run of iterations (a controller's command), and then the buffer stays
-    /// short.
+    /// A value equal to one of the last few is added to it at once: a probloop's results often
+    /// take a few values over a run of iterations (a controller's commands), and then the buffer
+    /// stays short.
     pub fn push(&mut self, v: V, m: S) -> bool {
-        if let Some((last, mass)) = self.entries.last_mut() {
-            if *last == v {
-                *mass = std::mem::replace(mass, S::zero()) + m;
-                return false;
-            }
-        }
+        let Err(m) = self.add_to_recent(v, m) else {
+            return false;
+        };
         self.entries.push((v, m));
         if self.entries.len() < self.merge_at {
             return false;
@@ -232,6 +232,20 @@ impl<V: Value, S: Scalar> AtomBuffer<V, S> {
         self.entries = merge(std::mem::take(&mut self.entries));
         self.merge_at = FIRST_MERGE.max(2 * self.entries.len());
         true
+    }
+
+    /// Adds `m` to the entry of value `v` if it is one of the last few; otherwise gives `m`
+    /// back.
+    #[inline]
+    pub fn add_to_recent(&mut self, v: V, m: S) -> Result<(), S> {
+        let recent = self.entries.len().saturating_sub(RECENT);
+        match self.entries[recent..].iter_mut().rfind(|(u, _)| *u == v) {
+            Some((_, mass)) => {
+                *mass = std::mem::replace(mass, S::zero()) + m;
+                Ok(())
+            }
+            None => Err(m),
+        }
     }
 
     pub fn is_empty(&self) -> bool {
