@@ -158,7 +158,7 @@ pub fn build_cesc(
     let manifest = format!(
         // The runtime is optimised (learning programs spend their time in it); the programs
         // themselves build quickly without.
-        "[package]\nname = {package:?}\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\nces-runtime = {{ path = {:?} }}\n\n[profile.dev.package.\"*\"]\nopt-level = 2\n\n[workspace]\n",
+        "[package]\nname = {package:?}\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\nces-runtime = {{ path = {:?} }}\n\n[profile.dev.package.\"*\"]\nopt-level = 2\ndebug = false\n\n[workspace]\n",
         runtime.display().to_string()
     );
     std::fs::write(crate_dir.join("Cargo.toml"), manifest).map_err(|e| e.to_string())?;
