@@ -87,6 +87,9 @@ fn frame_stream(seed: u64, id: u64, frame: u64) -> ChaCha8Rng {
     rng
 }
 
+/// How close the robot's rim must stay to what it ran into for the contact to go on.
+const CONTACT_CM: f64 = 2.0;
+
 struct Walker {
     pos: Vec2,
     /// +1 walking towards larger y, -1 towards smaller.
@@ -146,7 +149,8 @@ pub struct Simulator {
     time: f64,
     pose: Pose,
     command: (f64, f64),
-    blocked: bool,
+    /// In a collision: stalled against something and not clear of everything since.
+    touching: bool,
     last_speed: f64,
     walkers: Vec<Walker>,
     motion_rng: ChaCha8Rng,
@@ -217,7 +221,7 @@ impl Simulator {
             time: 0.0,
             pose,
             command: (0.0, 0.0),
-            blocked: false,
+            touching: false,
             last_speed: 0.0,
             walkers,
             motion_rng: stream(seed, STREAM_MOTION),
@@ -430,16 +434,19 @@ impl Simulator {
         let from = Vec2::new(self.pose.x, self.pose.y);
         let to = from + Vec2::unit(self.pose.theta + turn / 2.0) * ds;
         let moved = if ds != 0.0 && self.collides(from, to) {
-            if !self.blocked {
+            // One collision per contact: a robot that creeps after a person stepping aside,
+            // stalling on every other step, still touches the same person.
+            if !self.touching {
                 self.metrics.collisions += 1;
             }
-            self.blocked = true;
+            self.touching = true;
             0.0
         } else {
             if ds != 0.0 {
-                self.blocked = false;
                 self.pose.x = to.x;
                 self.pose.y = to.y;
+                // The collision ends once the robot is clear of everything.
+                self.touching = self.touching && self.touches(to);
             }
             ds
         };
@@ -473,6 +480,16 @@ impl Simulator {
                 let d = (to - p.centre).norm();
                 d < r + p.radius && d < (from - p.centre).norm()
             })
+    }
+
+    /// Whether the robot at `at` touches a wall or a person (within `CONTACT_CM`).
+    fn touches(&self, at: Vec2) -> bool {
+        let r = self.world.robot.radius_cm + CONTACT_CM;
+        self.walls.iter().any(|w| w.distance_to(at) < r)
+            || self
+                .obstacles()
+                .iter()
+                .any(|p| (at - p.centre).norm() < r + p.radius)
     }
 
     /// The people as sonar and collision obstacles: the walkers and a present carrier.
@@ -818,4 +835,37 @@ pub(crate) fn location_at(world: &World, pose: Pose) -> Option<String> {
     .filter(|&(_, d)| d <= world.rules.delivery_radius_cm)
     .min_by(|a, b| a.1.total_cmp(&b.1))
     .map(|(name, _)| name.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn creeping_after_a_person_who_steps_away_is_one_collision() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../programs/worlds/corridor.toml");
+        let mut world = World::load(&path).unwrap();
+        world.people.count = 1;
+        world.missions.clear();
+        let mut sim = Simulator::new(world, 3, Driver::Program).unwrap();
+        let start = Vec2::new(sim.pose.x, sim.pose.y);
+        let ahead = Vec2::unit(sim.pose.theta);
+        let gap = sim.world.robot.radius_cm + sim.world.people.radius_cm;
+        // A person standing 30 cm beyond touching distance, straight ahead.
+        let mut person = start + ahead * (gap + 30.0);
+        sim.set_velocity(20.0, 0.0);
+        for _ in 0..20 {
+            sim.walkers[0].pos = person;
+            sim.walkers[0].pause_until = f64::INFINITY;
+            assert!(sim.advance());
+            // Each frame he steps 2 cm further: the robot stalls, moves, stalls again.
+            if sim.metrics().collisions > 0 {
+                person = person + ahead * 2.0;
+            }
+        }
+        let travelled = (Vec2::new(sim.pose.x, sim.pose.y) - start).norm();
+        assert!(travelled > 40.0, "travelled {travelled}");
+        assert_eq!(sim.metrics().collisions, 1);
+    }
 }
