@@ -109,7 +109,8 @@ impl<S: Scalar> FloatAccum<S> {
         self.add_rest(value, weight);
     }
 
-    /// Everything but a finite value added to bins.
+    /// Everything but the inline paths: a value that is not finite, or a new one for the
+    /// exact buffer.
     #[inline(never)]
     fn add_rest(&mut self, value: f64, weight: S) {
         if !value.is_finite() || !weight.is_finite() {
@@ -119,8 +120,9 @@ impl<S: Scalar> FloatAccum<S> {
         }
         match &mut self.state {
             FloatState::Binned(bins) => bins.add(value, weight),
+            // `add` found the value among none of the recent ones.
             FloatState::Exact(buffer) => {
-                if buffer.push(value + 0.0, weight) {
+                if buffer.push_new(value + 0.0, weight) {
                     if let Some(bins) = Bins::for_values(buffer.merged()) {
                         self.state = FloatState::Binned(bins);
                     }

@@ -222,9 +222,14 @@ impl<V: Value, S: Scalar> AtomBuffer<V, S> {
     /// take a few values over a run of iterations (a controller's commands), and then the buffer
     /// stays short.
     pub fn push(&mut self, v: V, m: S) -> bool {
-        let Err(m) = self.add_to_recent(v, m) else {
-            return false;
-        };
+        match self.add_to_recent(v, m) {
+            Ok(()) => false,
+            Err(m) => self.push_new(v, m),
+        }
+    }
+
+    /// [`AtomBuffer::push`] of a value that [`AtomBuffer::add_to_recent`] did not find.
+    pub fn push_new(&mut self, v: V, m: S) -> bool {
         self.entries.push((v, m));
         if self.entries.len() < self.merge_at {
             return false;

@@ -542,7 +542,7 @@ impl Gen<'_> {
         for (position, (b, (_, _, bind))) in l.ins.iter().zip(&loops).enumerate() {
             let mutable = locals[b.dual.0 as usize].mutable;
             // The invariant statements' inputs are bound already, unless the body changes them.
-            if position < invariant.level && invariant.stmts > 0 && !mutable {
+            if position < invariant.level && !mutable {
                 continue;
             }
             let m = if mutable { "mut " } else { "" };
@@ -617,9 +617,7 @@ impl Gen<'_> {
         }
         out.push_str("}\n");
     }
-}
 
-impl Gen<'_> {
     /// The statements at the start of a probloop's body that read only the inputs whose loops
     /// are open (see `sema::hoist`), on copies of what they write.
     fn invariant_stmts(

@@ -67,6 +67,10 @@ fn hoist(l: &mut ProbLoop, locals: &[Local], math: &[bool]) {
     if count == 0 {
         return;
     }
+    // A private local that only the hoisted statements write needs no copy per run.
+    let Some(rest_writes) = written_locals(&l.body.stmts[count..], math) else {
+        return;
+    };
     let private = assigned.iter().map(|(id, _)| *id).collect();
     let ins = std::mem::take(&mut l.ins);
     let (mut outer, inner): (Vec<_>, Vec<_>) = ins
@@ -76,8 +80,6 @@ fn hoist(l: &mut ProbLoop, locals: &[Local], math: &[bool]) {
     let level = outer.len();
     outer.extend(inner);
     l.ins = outer.into_iter().map(|(b, _)| b).collect();
-    // A private local that only the hoisted statements write needs no copy per run.
-    let rest_writes = written_locals(&l.body.stmts[count..], math).unwrap_or_default();
     l.private.retain(|id| rest_writes.contains(id));
     l.invariant = Invariant {
         stmts: count,
