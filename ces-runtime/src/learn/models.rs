@@ -49,6 +49,10 @@ pub(crate) struct Evaluation {
     pub out: Vec<f64>,
     pub dp: Vec<f64>,
     pub du: Vec<f64>,
+    /// Scratch space kept between calls (eq. 30 evaluates a scorer once per output value):
+    /// per hidden unit its output, and ∂out/∂(its pre-activation).
+    hidden: Vec<f64>,
+    back: Vec<f64>,
 }
 
 fn sigmoid(t: f64) -> f64 {
@@ -197,24 +201,27 @@ impl Model {
             Structure::Net { hidden } => {
                 let h = *hidden;
                 let (w1, rest) = p.split_at(h * (d + 1));
-                let z: Vec<f64> = (0..h)
-                    .map(|j| {
-                        let row = &w1[j * (d + 1)..(j + 1) * (d + 1)];
-                        sigmoid(row[d] + row[..d].iter().zip(u).map(|(w, x)| w * x).sum::<f64>())
-                    })
-                    .collect();
+                let (z, back) = (&mut e.hidden, &mut e.back);
+                z.clear();
+                z.extend((0..h).map(|j| {
+                    let row = &w1[j * (d + 1)..(j + 1) * (d + 1)];
+                    sigmoid(row[d] + row[..d].iter().zip(u).map(|(w, x)| w * x).sum::<f64>())
+                }));
                 for o in 0..k {
                     let row = &rest[o * (h + 1)..(o + 1) * (h + 1)];
                     let out =
-                        sigmoid(row[h] + row[..h].iter().zip(&z).map(|(w, z)| w * z).sum::<f64>());
+                        sigmoid(row[h] + row[..h].iter().zip(&*z).map(|(w, z)| w * z).sum::<f64>());
                     e.out[o] = out;
                     let g = out * (1.0 - out);
-                    // ∂out/∂(hidden pre-activation j).
-                    let back: Vec<f64> = (0..h).map(|j| g * row[j] * z[j] * (1.0 - z[j])).collect();
+                    if !(want_p || want_u) {
+                        continue;
+                    }
+                    back.clear();
+                    back.extend((0..h).map(|j| g * row[j] * z[j] * (1.0 - z[j])));
                     if want_p {
                         let dp = &mut e.dp[o * np..(o + 1) * np];
                         let (hidden_part, output_part) = dp.split_at_mut(h * (d + 1));
-                        for (unit, b) in hidden_part.chunks_mut(d + 1).zip(&back) {
+                        for (unit, b) in hidden_part.chunks_mut(d + 1).zip(back.iter()) {
                             unit[..d]
                                 .iter_mut()
                                 .zip(u)
@@ -224,7 +231,7 @@ impl Model {
                         let own = &mut output_part[o * (h + 1)..(o + 1) * (h + 1)];
                         own[..h]
                             .iter_mut()
-                            .zip(&z)
+                            .zip(z.iter())
                             .for_each(|(slot, z)| *slot = g * z);
                         own[h] = g;
                     }
