@@ -12,12 +12,28 @@ use crate::prob::Scalar;
 /// entries and owns no heap memory.
 ///
 /// Comparisons in generated code use [`Dual::value`]: a comparison has no derivative.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Debug, Default, PartialEq)]
 pub struct Dual {
     value: f64,
     /// Sorted by `FaId`, at most one entry per approximator, every vector as long as that
     /// approximator's parameter list.
     grads: Vec<(FaId, Vec<f64>)>,
+}
+
+impl Clone for Dual {
+    /// Inline for constants: a frozen program's distributions clone masses by the thousand a
+    /// cycle, and the vector's own clone is an out-of-line call even when empty.
+    #[inline]
+    fn clone(&self) -> Self {
+        if self.grads.is_empty() {
+            Dual::constant(self.value)
+        } else {
+            Dual {
+                value: self.value,
+                grads: self.grads.clone(),
+            }
+        }
+    }
 }
 
 impl Dual {

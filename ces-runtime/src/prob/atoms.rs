@@ -40,7 +40,7 @@ pub(crate) fn merge<V: Value, S: Scalar>(mut list: Vec<(V, S)>) -> Vec<(V, S)> {
     let mut out: Vec<(V, S)> = Vec::with_capacity(list.len());
     for (v, m) in list {
         match out.last_mut() {
-            Some(last) if last.0 == v => last.1 = last.1.clone() + m,
+            Some(last) if last.0 == v => last.1 = std::mem::replace(&mut last.1, S::zero()) + m,
             _ => out.push((v, m)),
         }
     }
