@@ -225,12 +225,12 @@ impl<S: Scalar> Bins<S> {
                 continue;
             }
             if i == j {
-                self.masses[i] = self.masses[i].clone() + weight;
+                self.masses[i].accumulate(weight);
             } else {
                 self.on_grid = false;
                 let f = fraction;
-                self.masses[i] = self.masses[i].clone() + weight.clone() * S::from_f64(1.0 - f);
-                self.masses[j] = self.masses[j].clone() + weight * S::from_f64(f);
+                self.masses[i].accumulate(weight.clone() * S::from_f64(1.0 - f));
+                self.masses[j].accumulate(weight * S::from_f64(f));
             }
             return;
         }
@@ -281,11 +281,7 @@ impl<S: Scalar> Bins<S> {
         self.first = old_first.div_euclid(2);
         let last = (old_first + old.len() as i64 - 1).div_euclid(2) + 1;
         self.masses = vec![S::zero(); (last - self.first + 1) as usize];
-        let mut put = |k: i64, m: S| {
-            let slot = &mut self.masses[(k - self.first) as usize];
-            // Taken, not cloned: a dual mass's gradient is a long vector.
-            *slot = std::mem::replace(slot, S::zero()) + m;
-        };
+        let mut put = |k: i64, m: S| self.masses[(k - self.first) as usize].accumulate(m);
         for (i, m) in old.into_iter().enumerate() {
             let j = old_first + i as i64;
             if j.rem_euclid(2) == 0 {
@@ -414,8 +410,7 @@ impl<S: Scalar> CompoundAccum<S> {
         self.key.clear();
         self.key.extend(point.iter().map(|x| (x + 0.0).to_bits()));
         if let Some(m) = self.cells.get_mut(self.key.as_slice()) {
-            // Taken, not cloned: a dual mass's gradient is a long vector.
-            *m = std::mem::replace(m, S::zero()) + weight;
+            m.accumulate(weight);
         } else {
             self.cells.insert(self.key.clone(), weight);
         }

@@ -40,7 +40,7 @@ pub(crate) fn merge<V: Value, S: Scalar>(mut list: Vec<(V, S)>) -> Vec<(V, S)> {
     let mut out: Vec<(V, S)> = Vec::with_capacity(list.len());
     for (v, m) in list {
         match out.last_mut() {
-            Some(last) if last.0 == v => last.1 = std::mem::replace(&mut last.1, S::zero()) + m,
+            Some(last) if last.0 == v => last.1.accumulate(m),
             _ => out.push((v, m)),
         }
     }
@@ -246,7 +246,7 @@ impl<V: Value, S: Scalar> AtomBuffer<V, S> {
         let recent = self.entries.len().saturating_sub(RECENT);
         match self.entries[recent..].iter_mut().rfind(|(u, _)| *u == v) {
             Some((_, mass)) => {
-                *mass = std::mem::replace(mass, S::zero()) + m;
+                mass.accumulate(m);
                 Ok(())
             }
             None => Err(m),

@@ -93,8 +93,7 @@ fn for_each_combination<T: Copy>(lists: &[Vec<T>], f: &mut impl FnMut(&[T])) {
 
 fn add_to<S: Scalar>(cells: &mut HashMap<Key, S>, key: &[i64], m: S) {
     if let Some(slot) = cells.get_mut(key) {
-        // Taken, not cloned: a dual mass's gradient is a long vector.
-        *slot = std::mem::replace(slot, S::zero()) + m;
+        slot.accumulate(m);
     } else {
         cells.insert(key.to_vec(), m);
     }

@@ -49,8 +49,7 @@ impl<S: Scalar> Dense<S> {
     }
 
     pub fn add(&mut self, k: i64, m: S) {
-        let slot = &mut self.masses[(k - self.first) as usize];
-        *slot = slot.clone() + m;
+        self.masses[(k - self.first) as usize].accumulate(m);
     }
 
     /// The largest magnitude of a centre of these cells.

@@ -28,6 +28,12 @@ pub trait Scalar:
         Self::from_f64(1.0)
     }
 
+    /// `*self = *self + m`, taking the old value rather than cloning it: a dual mass's
+    /// gradient is a long vector.
+    fn accumulate(&mut self, m: Self) {
+        *self = core::mem::replace(self, Self::zero()) + m;
+    }
+
     /// Whether the value (and, for a dual, every derivative) is finite.
     fn is_finite(&self) -> bool {
         self.value().is_finite()
@@ -62,7 +68,7 @@ pub fn direct_convolve<S: Scalar>(a: &[S], b: &[S]) -> Vec<S> {
     let mut out = vec![S::zero(); a.len() + b.len() - 1];
     for (i, x) in a.iter().enumerate() {
         for (j, y) in b.iter().enumerate() {
-            out[i + j] = out[i + j].clone() + x.clone() * y.clone();
+            out[i + j].accumulate(x.clone() * y.clone());
         }
     }
     out
