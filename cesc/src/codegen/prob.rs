@@ -535,10 +535,7 @@ impl Gen<'_> {
             let value = partial.unwrap_or(one);
             let _ = writeln!(out, "let {weight}: {weight_type} = {value};");
         }
-        for id in &l.private {
-            let n = name(*id);
-            let _ = writeln!(out, "let mut {n} = {n};");
-        }
+        private_copies(&l.private, locals, out);
         for (position, (b, (_, _, bind))) in l.ins.iter().zip(&loops).enumerate() {
             let mutable = locals[b.dual.0 as usize].mutable;
             // The invariant statements' inputs are bound already, unless the body changes them.
@@ -631,15 +628,19 @@ impl Gen<'_> {
         if invariant.stmts == 0 {
             return;
         }
-        let locals = &scope.function.locals;
-        for id in &invariant.private {
-            let n = rust_name(&locals[id.0 as usize].name);
-            let _ = writeln!(out, "let mut {n} = {n};");
-        }
+        private_copies(&invariant.private, &scope.function.locals, out);
         for (_, _, bind) in &loops[..invariant.level] {
             let _ = writeln!(out, "let {bind}");
         }
         self.block_stmts(&l.body.stmts[..invariant.stmts], scope, out);
+    }
+}
+
+/// A probloop's own copy of each of `ids` (the writes of one run stay in that run).
+fn private_copies(ids: &[LocalId], locals: &[Local], out: &mut String) {
+    for id in ids {
+        let n = rust_name(&locals[id.0 as usize].name);
+        let _ = writeln!(out, "let mut {n} = {n};");
     }
 }
 

@@ -178,7 +178,7 @@ fn written_locals(stmts: &[Stmt], math: &[bool]) -> Option<Vec<LocalId>> {
         }
     });
     walk_stmts(stmts, &mut |e| {
-        visit_exprs(e, &mut |e| {
+        walk_expr(e, &mut |e| {
             let place = match &e.kind {
                 ExprKind::Assign(p, _)
                 | ExprKind::CompoundAssign(_, p, _, _)
@@ -203,11 +203,4 @@ fn written_locals(stmts: &[Stmt], math: &[bool]) -> Option<Vec<LocalId>> {
         })
     });
     (!opaque).then_some(written)
-}
-
-fn visit_exprs(e: &Expr, f: &mut impl FnMut(&Expr)) {
-    f(e);
-    for c in e.children() {
-        visit_exprs(c, f);
-    }
 }

@@ -503,6 +503,14 @@ pub fn walk_stmts(stmts: &[Stmt], f: &mut impl FnMut(&Expr)) {
     visit_stmts(stmts, f, &mut |_| {});
 }
 
+/// `e` and every expression inside it, each before those inside it.
+pub fn walk_expr(e: &Expr, f: &mut impl FnMut(&Expr)) {
+    f(e);
+    for c in e.children() {
+        walk_expr(c, f);
+    }
+}
+
 /// Every probloop in `stmts`, nested ones included, outermost first.
 pub fn walk_probloops(stmts: &[Stmt], f: &mut impl FnMut(&ProbLoop)) {
     walk_statements(stmts, &mut |s| {

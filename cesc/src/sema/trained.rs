@@ -62,12 +62,11 @@ impl Trained<'_> {
 
     /// Marks every local that `e` reads.
     fn mark_reads(&mut self, e: &Expr) {
-        if let ExprKind::Local(id) = e.kind {
-            self.mark(id);
-        }
-        for c in e.children() {
-            self.mark_reads(c);
-        }
+        walk_expr(e, &mut |e| {
+            if let ExprKind::Local(id) = e.kind {
+                self.mark(id);
+            }
+        });
     }
 
     fn stmts(&mut self, stmts: &[Stmt]) {
