@@ -1194,3 +1194,39 @@ proptest! {
         valid_int(&acc.finish());
     }
 }
+
+proptest! {
+    #![proptest_config(config(256))]
+
+    /// A probloop output only ever assigned constants is collected per constant; it must come
+    /// out as the general accumulators make it, to the bit while there are at most four
+    /// constants (as many as those compare a value with before searching further).
+    #[test]
+    fn constant_accumulator_matches_the_general_ones(
+        constants in prop::collection::vec(-1000i64..1000, 1..5),
+        adds in prop::collection::vec((0usize..4, 0.0f64..1.0), 0..40),
+        continuous in any::<bool>(),
+        not_finite in any::<bool>(),
+    ) {
+        // Distinct, in the order written (not sorted).
+        let mut values: Vec<i64> = Vec::new();
+        for v in constants {
+            if !values.contains(&v) {
+                values.push(v);
+            }
+        }
+        let floats: Vec<f64> = values.iter().map(|&v| v as f64 / 8.0).collect();
+        let (mut int, mut int_const) = (IntAccum::new(), prob::ConstAccum::new(&values));
+        let (mut float, mut float_const) = (FloatAccum::new(), prob::ConstAccum::new(&floats));
+        for (i, &(slot, w)) in adds.iter().enumerate() {
+            let slot = slot % values.len();
+            let w = if not_finite && i == adds.len() / 2 { f64::INFINITY } else { w };
+            int.add(values[slot], w);
+            int_const.add(slot as u8 + 1, w);
+            float.add(floats[slot], w);
+            float_const.add(slot as u8 + 1, w);
+        }
+        prop_assert_eq!(int_const.finish(), int.finish());
+        prop_assert_eq!(float_const.finish(continuous), float.finish(continuous));
+    }
+}

@@ -329,15 +329,23 @@ impl Mul for Dual {
     #[inline]
     fn mul(self, rhs: Dual) -> Dual {
         let (a, b) = (self.value, rhs.value);
+        // Inline for constants: a frozen program multiplies masses by the thousand a cycle.
+        if self.grads.is_empty() && rhs.grads.is_empty() {
+            return Dual::constant(a * b);
+        }
         self.chain2(rhs, a * b, b, a)
     }
 }
 
 impl Div for Dual {
     type Output = Dual;
+    #[inline]
     fn div(self, rhs: Dual) -> Dual {
         let (a, b) = (self.value, rhs.value);
         let q = a / b;
+        if self.grads.is_empty() && rhs.grads.is_empty() {
+            return Dual::constant(q);
+        }
         self.chain2(rhs, q, 1.0 / b, -q / b)
     }
 }

@@ -3,7 +3,7 @@
 
 use std::collections::HashMap;
 
-use super::atoms::AtomBuffer;
+use super::atoms::{merge, AtomBuffer, Value};
 use super::compound::{Compound, DimKind};
 use super::continuous::{Dense, ProbFloat};
 use super::discrete::ProbInt;
@@ -54,6 +54,72 @@ impl<S: Scalar> Default for IntAccum<S> {
     }
 }
 
+/// Collects an output of a probloop that is only ever assigned constants (cesc finds such
+/// outputs: a controller's commands): the iteration names the constant it assigned last by its
+/// 1-based slot, and the weight is added to that slot without looking the value up. Finishes
+/// as [`FloatAccum`] (values `f64`) or [`IntAccum`] (values `i64`) would with the same values.
+pub struct ConstAccum<V, S = f64> {
+    slots: Vec<(V, Option<S>)>,
+    not_finite: bool,
+}
+
+impl<V: Copy, S: Scalar> ConstAccum<V, S> {
+    pub fn new(values: &[V]) -> Self {
+        ConstAccum {
+            slots: values.iter().map(|v| (*v, None)).collect(),
+            not_finite: false,
+        }
+    }
+
+    /// Adds `weight` to the constant in `slot` (1-based). Panics if there is no such slot.
+    #[inline(always)]
+    pub fn add(&mut self, slot: u8, weight: S) {
+        self.not_finite |= !weight.is_finite();
+        match &mut self.slots[slot as usize - 1].1 {
+            Some(mass) => mass.accumulate(weight),
+            empty => *empty = Some(weight),
+        }
+    }
+
+    /// The constants assigned, with their masses, sorted by value.
+    fn points(self) -> Result<Vec<(V, S)>, Fault>
+    where
+        V: Value,
+    {
+        if self.not_finite {
+            return Err(Fault::NotFinite);
+        }
+        let points: Vec<(V, S)> = self
+            .slots
+            .into_iter()
+            .filter_map(|(v, m)| Some((v, m?)))
+            .collect();
+        if points.is_empty() {
+            return Err(Fault::EmptyResult);
+        }
+        Ok(merge(points))
+    }
+}
+
+impl<S: Scalar> ConstAccum<f64, S> {
+    /// As [`FloatAccum::finish`].
+    pub fn finish(self, continuous: bool) -> Result<ProbFloat<S>, Fault> {
+        let points = self.points()?;
+        if continuous {
+            density_from_points(&points)
+        } else {
+            ProbFloat::from_atoms(points)
+        }
+    }
+}
+
+impl<S: Scalar> ConstAccum<i64, S> {
+    /// As [`IntAccum::finish`].
+    pub fn finish(self) -> Result<ProbInt<S>, Fault> {
+        ProbInt::from_weights(self.points()?)
+    }
+}
+
 /// Collects a `probfloat` output of a probloop.
 ///
 /// The first few thousand values are kept exactly. If they lie on a regular grid (sums of
@@ -90,7 +156,7 @@ impl<S: Scalar> FloatAccum<S> {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn add(&mut self, value: f64, mut weight: S) {
         // The hot paths, small enough to inline into the probloop body: a value binned, or
         // one of the few a controller's command takes (see `AtomBuffer::push`).

@@ -34,11 +34,16 @@ impl Value for f64 {
     }
 }
 
-/// Sorts by value and adds up the masses of equal values.
+/// Sorts by value and adds up the masses of equal values, in the order they were listed.
 pub(crate) fn merge<V: Value, S: Scalar>(mut list: Vec<(V, S)>) -> Vec<(V, S)> {
-    list.sort_by(|a, b| a.0.order(&b.0));
+    // Sorting (value, position) pairs and then moving each mass once is faster than moving
+    // (value, mass) pairs around: a dual mass is four words. Ties broken by position give
+    // the stable order, so equal values are added up as listed.
+    let mut order: Vec<(V, u32)> = list.iter().zip(0..).map(|((v, _), i)| (*v, i)).collect();
+    order.sort_unstable_by(|a, b| a.0.order(&b.0).then(a.1.cmp(&b.1)));
     let mut out: Vec<(V, S)> = Vec::with_capacity(list.len());
-    for (v, m) in list {
+    for (v, i) in order {
+        let m = core::mem::replace(&mut list[i as usize].1, S::zero());
         match out.last_mut() {
             Some(last) if last.0 == v => last.1.accumulate(m),
             _ => out.push((v, m)),

@@ -21,7 +21,7 @@ mod resolution;
 mod scalar;
 mod shapes;
 
-pub use accum::{CompoundAccum, FloatAccum, IntAccum};
+pub use accum::{CompoundAccum, ConstAccum, FloatAccum, IntAccum};
 pub use compare::Cmp;
 pub use compound::{Compound, DimKind, Marginal};
 pub use continuous::ProbFloat;

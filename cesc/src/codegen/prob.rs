@@ -9,8 +9,17 @@ use crate::sema::types::ProbTy;
 /// A probloop being generated, for the ones nested inside it.
 pub(super) struct ProbFrame {
     weight: String,
-    /// Out-variables recorded when an iteration assigned them: dual, flag, accumulator, type.
-    flagged: Vec<(String, String, String, Type)>,
+    /// Out-variables recorded when an iteration assigned them.
+    flagged: Vec<Flagged>,
+}
+
+struct Flagged {
+    dual: String,
+    flag: String,
+    acc: String,
+    ty: Type,
+    /// The flag says which constant was assigned (see `Binding::constants`).
+    constants: bool,
 }
 
 impl Gen<'_> {
@@ -479,10 +488,20 @@ impl Gen<'_> {
         let mut accumulators = Vec::new();
         for b in &l.outs {
             let acc = format!("{}_acc{depth}_", name(b.dual));
-            let kind = match &b.place.ty {
-                Type::Prob(ProbTy::Float) => "prob::FloatAccum::new()".to_string(),
-                Type::Prob(_) => "prob::IntAccum::new()".to_string(),
-                Type::Compound(id) => {
+            let kind = match (&b.place.ty, &b.constants) {
+                (Type::Prob(p), Some(values)) => {
+                    let values: Vec<String> = values
+                        .iter()
+                        .map(|v| match p {
+                            ProbTy::Float => format!("{v:?}_f64"),
+                            _ => format!("{}_i64", *v as i64),
+                        })
+                        .collect();
+                    format!("prob::ConstAccum::new(&[{}])", values.join(", "))
+                }
+                (Type::Prob(ProbTy::Float), _) => "prob::FloatAccum::new()".to_string(),
+                (Type::Prob(_), _) => "prob::IntAccum::new()".to_string(),
+                (Type::Compound(id), _) => {
                     format!("prob::CompoundAccum::new(&{}::KINDS)", self.dual_name(*id))
                 }
                 _ => unreachable!("out-variables are distributions"),
@@ -560,7 +579,13 @@ impl Gen<'_> {
             }
             if let Some(flag) = b.assigned {
                 let _ = writeln!(out, "let mut {}: u8 = 0;", name(flag));
-                flagged.push((dual, name(flag), acc.clone(), b.place.ty.clone()));
+                flagged.push(Flagged {
+                    dual,
+                    flag: name(flag),
+                    acc: acc.clone(),
+                    ty: b.place.ty.clone(),
+                    constants: b.constants.is_some(),
+                });
             }
         }
         self.prob_frames.push(ProbFrame {
@@ -577,8 +602,13 @@ impl Gen<'_> {
         // Out-variables of this and every enclosing probloop that this iteration assigned; the
         // enclosing ones' flags outlive the iteration and are cleared.
         for (level, frame) in self.prob_frames.iter().enumerate() {
-            for (dual, flag, acc, ty) in &frame.flagged {
-                let record = record(dual, ty, acc, &self.mass_copy(&weight));
+            for f in &frame.flagged {
+                let (flag, acc, weight) = (&f.flag, &f.acc, self.mass_copy(&weight));
+                let record = if f.constants {
+                    format!("{acc}.add({flag}, {weight});")
+                } else {
+                    record(&f.dual, &f.ty, acc, &weight)
+                };
                 let clear = if level == depth {
                     String::new()
                 } else {

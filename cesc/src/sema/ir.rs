@@ -135,6 +135,11 @@ pub struct Binding {
     pub dual: LocalId,
     /// For an out-variable of an explicit probloop: set when an iteration assigns it.
     pub assigned: Option<LocalId>,
+    /// For an out-variable every write of which assigns a constant (a controller's commands):
+    /// those constants as its accumulator records them (integers exactly), and the flag above
+    /// holds the 1-based position of the one an iteration assigned last, so the accumulator
+    /// adds the weight to that slot without looking the value up.
+    pub constants: Option<Vec<f64>>,
 }
 
 #[derive(Clone, Debug)]

@@ -144,24 +144,29 @@ impl Checker<'_> {
         let Some(root) = root_local(place) else {
             return e;
         };
-        let flag = self
+        let Some(binding) = self
             .prob_scopes
-            .iter()
-            .flat_map(|s| &s.bindings)
+            .iter_mut()
+            .flat_map(|s| &mut s.bindings)
             .find(|b| b.dual == root)
-            .and_then(|b| b.assigned);
-        let Some(flag) = flag else { return e };
+        else {
+            return e;
+        };
+        let Some(flag) = binding.assigned else {
+            return e;
+        };
+        let slot = constant_slot(binding, &e);
         let span = e.span;
         let set = Expr {
             kind: ExprKind::Assign(
                 Box::new(Expr {
                     kind: ExprKind::Local(flag),
-                    ty: Type::Int(IntTy::Bool),
+                    ty: Type::Int(FLAG),
                     span,
                 }),
-                Box::new(Expr::int(1, IntTy::Bool, span)),
+                Box::new(Expr::int(slot, FLAG, span)),
             ),
-            ty: Type::Int(IntTy::Bool),
+            ty: Type::Int(FLAG),
             span,
         };
         let ty = e.ty.clone();
@@ -964,13 +969,17 @@ impl Checker<'_> {
                 place: place.clone(),
                 dual,
                 assigned: None,
+                constants: None,
             });
         }
         if !implicit {
             for b in &mut bindings {
                 if outs.iter().any(|o| same_place(o, &b.place)) {
                     let name = format!("{}_assigned", self.place_name(&b.place));
-                    b.assigned = Some(self.new_local(name, Type::Int(IntTy::Bool), true));
+                    b.assigned = Some(self.new_local(name, Type::Int(FLAG), true));
+                    if matches!(b.place.ty, Type::Prob(_)) {
+                        b.constants = Some(Vec::new());
+                    }
                 }
             }
         }
@@ -988,8 +997,14 @@ impl Checker<'_> {
         let ctx = self.func.as_mut().expect("in a function");
         ctx.loops = saved.0;
         ctx.switches = saved.1;
-        let scope = self.prob_scopes.pop().expect("pushed");
+        let mut scope = self.prob_scopes.pop().expect("pushed");
         let body = body?;
+        for b in &mut scope.bindings {
+            // A variable written through a pointer may take any value.
+            if b.constants.as_ref().is_some_and(Vec::is_empty) || address_taken(&body, b.dual) {
+                b.constants = None;
+            }
+        }
         let private = self.private_locals(&body, &scope)?;
         // Writes in the body go to the private copies: they do not make the outer variable `mut`.
         let ctx = self.func.as_mut().expect("in a function");
@@ -1002,8 +1017,18 @@ impl Checker<'_> {
         }
         let is_in = |b: &Binding| ins.iter().any(|p| same_place(p, &b.place));
         let is_out = |b: &Binding| outs.iter().any(|p| same_place(p, &b.place));
-        let in_bindings = bindings.iter().filter(|b| is_in(b)).cloned().collect();
-        let out_bindings = bindings.iter().filter(|b| is_out(b)).cloned().collect();
+        let in_bindings = scope
+            .bindings
+            .iter()
+            .filter(|b| is_in(b))
+            .cloned()
+            .collect();
+        let out_bindings = scope
+            .bindings
+            .iter()
+            .filter(|b| is_out(b))
+            .cloned()
+            .collect();
         Some(StmtKind::ProbLoop(ProbLoop {
             ins: in_bindings,
             outs: out_bindings,
@@ -1223,6 +1248,79 @@ fn const_number(e: &Expr) -> Option<f64> {
         ExprKind::Unary(UnOp::Neg, inner) => const_number(inner).map(|v| -v),
         _ => const_value(e).map(|v| v as f64),
     }
+}
+
+/// The type of a probloop's "assigned" flags: 0, or which constant (see `Binding::constants`).
+const FLAG: IntTy = IntTy::UChar;
+
+/// Constants an out-variable may take before its accumulator looks values up after all.
+const MAX_CONSTANTS: usize = 16;
+
+/// The flag value for `write` (an assignment to `b`'s out-variable): the 1-based position of
+/// its constant in `b.constants`, added if new; 1, and no constants, for any other write.
+fn constant_slot(b: &mut Binding, write: &Expr) -> i128 {
+    let value = match &write.kind {
+        ExprKind::Assign(place, value) if matches!(place.kind, ExprKind::Local(id) if id == b.dual) => {
+            recorded_constant(value)
+        }
+        _ => None,
+    };
+    let slot = match (&mut b.constants, value) {
+        (Some(list), Some(v)) => match list.iter().position(|c| c.to_bits() == v.to_bits()) {
+            Some(i) => Some(i + 1),
+            None if list.len() < MAX_CONSTANTS => {
+                list.push(v);
+                Some(list.len())
+            }
+            None => None,
+        },
+        _ => None,
+    };
+    match slot {
+        Some(slot) => slot as i128,
+        None => {
+            b.constants = None;
+            1
+        }
+    }
+}
+
+/// The value an accumulator records for `e` assigned to an out-variable (`e` converted to its
+/// type already), where the compiler can compute it exactly as the generated code will:
+/// literals, negations and conversions, rounded to `float` where the type is `float`.
+fn recorded_constant(e: &Expr) -> Option<f64> {
+    let v = match &e.kind {
+        ExprKind::Int(v) if v.unsigned_abs() <= 1 << 53 => *v as f64,
+        ExprKind::Float(v) => *v,
+        ExprKind::Unary(UnOp::Neg, a) => -recorded_constant(a)?,
+        ExprKind::Cast(a) => {
+            let v = recorded_constant(a)?;
+            // C and Rust convert a floating value outside an integer type's range differently.
+            if a.ty.is_floating() && matches!(e.ty, Type::Int(t) if t.wrap(v as i128) as f64 != v) {
+                return None;
+            }
+            v
+        }
+        _ => return None,
+    };
+    let v = match &e.ty {
+        Type::Int(t) if v.fract() == 0.0 => t.wrap(v as i128) as f64,
+        Type::Float => v as f32 as f64,
+        Type::Double => v,
+        _ => return None,
+    };
+    v.is_finite().then_some(v + 0.0)
+}
+
+/// Whether `body` takes the address of local `id`.
+fn address_taken(body: &Block, id: LocalId) -> bool {
+    let mut taken = false;
+    walk_block(body, &mut |e| {
+        if let ExprKind::AddrOf(place) = &e.kind {
+            taken |= root_local(place) == Some(id);
+        }
+    });
+    taken
 }
 
 /// Two places that name the same object, by structure (spans aside).
