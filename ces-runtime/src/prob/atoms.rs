@@ -10,7 +10,13 @@ use super::scalar::{sum, Scalar};
 /// A value an exact distribution ranges over.
 pub(crate) trait Value: Copy + PartialEq + Debug + 'static {
     fn to_f64(self) -> f64;
-    fn order(&self, other: &Self) -> Ordering;
+
+    /// An integer in the values' order, for sorting.
+    fn key(self) -> i64;
+
+    fn order(&self, other: &Self) -> Ordering {
+        self.key().cmp(&other.key())
+    }
 }
 
 impl Value for i64 {
@@ -18,8 +24,8 @@ impl Value for i64 {
         self as f64
     }
 
-    fn order(&self, other: &Self) -> Ordering {
-        self.cmp(other)
+    fn key(self) -> i64 {
+        self
     }
 }
 
@@ -28,9 +34,11 @@ impl Value for f64 {
         self
     }
 
-    // Stored values are finite and never -0.0, so the total order is the numeric one.
-    fn order(&self, other: &Self) -> Ordering {
-        self.total_cmp(other)
+    // The bits of `total_cmp`'s order. Stored values are finite and never -0.0, so that is
+    // the numeric one.
+    fn key(self) -> i64 {
+        let bits = self.to_bits() as i64;
+        bits ^ (((bits >> 63) as u64) >> 1) as i64
     }
 }
 
@@ -39,11 +47,18 @@ pub(crate) fn merge<V: Value, S: Scalar>(mut list: Vec<(V, S)>) -> Vec<(V, S)> {
     // Sorting (value, position) pairs and then moving each mass once is faster than moving
     // (value, mass) pairs around: a dual mass is four words. Ties broken by position give
     // the stable order, so equal values are added up as listed.
-    let mut order: Vec<(V, u32)> = list.iter().zip(0..).map(|((v, _), i)| (*v, i)).collect();
-    order.sort_unstable_by(|a, b| a.0.order(&b.0).then(a.1.cmp(&b.1)));
+    let mut order: Vec<(i64, u32)> = list
+        .iter()
+        .zip(0..)
+        .map(|((v, _), i)| (v.key(), i))
+        .collect();
+    order.sort_unstable();
     let mut out: Vec<(V, S)> = Vec::with_capacity(list.len());
-    for (v, i) in order {
-        let m = core::mem::replace(&mut list[i as usize].1, S::zero());
+    for (_, i) in order {
+        let (v, m) = (
+            list[i as usize].0,
+            core::mem::replace(&mut list[i as usize].1, S::zero()),
+        );
         match out.last_mut() {
             Some(last) if last.0 == v => last.1.accumulate(m),
             _ => out.push((v, m)),
