@@ -59,14 +59,21 @@ impl<S: Scalar> Default for IntAccum<S> {
 /// 1-based slot, and the weight is added to that slot without looking the value up. Finishes
 /// as [`FloatAccum`] (values `f64`) or [`IntAccum`] (values `i64`) would with the same values.
 pub struct ConstAccum<V, S = f64> {
-    slots: Vec<(V, Option<S>)>,
+    values: Vec<V>,
+    masses: Vec<S>,
+    /// Bit `k` is set once slot `k + 1` has been added to.
+    touched: u32,
     not_finite: bool,
 }
 
 impl<V: Copy, S: Scalar> ConstAccum<V, S> {
+    /// Panics with more than 32 values.
     pub fn new(values: &[V]) -> Self {
+        assert!(values.len() <= 32, "at most 32 constants");
         ConstAccum {
-            slots: values.iter().map(|v| (*v, None)).collect(),
+            values: values.to_vec(),
+            masses: vec![S::zero(); values.len()],
+            touched: 0,
             not_finite: false,
         }
     }
@@ -74,11 +81,11 @@ impl<V: Copy, S: Scalar> ConstAccum<V, S> {
     /// Adds `weight` to the constant in `slot` (1-based). Panics if there is no such slot.
     #[inline(always)]
     pub fn add(&mut self, slot: u8, weight: S) {
+        let k = slot as usize - 1;
         self.not_finite |= !weight.is_finite();
-        match &mut self.slots[slot as usize - 1].1 {
-            Some(mass) => mass.accumulate(weight),
-            empty => *empty = Some(weight),
-        }
+        self.touched |= 1 << k;
+        // 0 + w is w, to the bit (and for a dual, its gradient moved as it is).
+        self.masses[k].accumulate(weight);
     }
 
     /// The constants assigned, with their masses, sorted by value.
@@ -89,10 +96,14 @@ impl<V: Copy, S: Scalar> ConstAccum<V, S> {
         if self.not_finite {
             return Err(Fault::NotFinite);
         }
+        let touched = self.touched;
         let points: Vec<(V, S)> = self
-            .slots
+            .values
             .into_iter()
-            .filter_map(|(v, m)| Some((v, m?)))
+            .zip(self.masses)
+            .enumerate()
+            .filter(|(k, _)| touched & (1 << k) != 0)
+            .map(|(_, point)| point)
             .collect();
         if points.is_empty() {
             return Err(Fault::EmptyResult);
