@@ -2,6 +2,7 @@
 //! stored sparsely as cells.
 
 use core::cmp::Ordering;
+use core::ops::Range;
 use std::collections::{HashMap, HashSet};
 
 use super::atoms;
@@ -410,15 +411,22 @@ impl<S: Scalar> Compound<S> {
     }
 
     /// The cells spread exactly onto per-dimension targets (`None`: keep exact values, only
-    /// for dimensions that are exact here), scaled by `weight`, added to `cells`.
-    fn spread_into(&self, targets: &[Option<Grid>], weight: &S, cells: &mut HashMap<Key, S>) {
+    /// for dimensions that are exact here), scaled by `weight`, added to `cells`. Target cells
+    /// outside `within` (per dimension) are left out where a cell spreads over several.
+    fn spread_into(
+        &self,
+        targets: &[Option<Grid>],
+        within: &[Range<i64>],
+        weight: &S,
+        cells: &mut HashMap<Key, S>,
+    ) {
         let mut lists: Vec<Vec<(i64, f64)>> = vec![Vec::new(); self.dims()];
         for i in 0..self.len() {
             let (point, m) = self.cell(i);
             for (d, list) in lists.iter_mut().enumerate() {
                 match &targets[d] {
                     None => *list = vec![(key_of(&None, point[d]), 1.0)],
-                    Some(g) => g.spread(point[d], self.widths[d], list),
+                    Some(g) => g.spread_within(point[d], self.widths[d], within[d].clone(), list),
                 }
             }
             for_each_combination(&lists, &mut |choice: &[(i64, f64)]| {
@@ -444,9 +452,10 @@ impl<S: Scalar> Compound<S> {
                     .min_by(|a, b| a.width.total_cmp(&b.width))
             })
             .collect();
+        let everywhere = vec![i64::MIN..i64::MAX; first.dims()];
         let mut cells = HashMap::new();
         for (w, c) in weighted {
-            c.spread_into(&targets, w, &mut cells);
+            c.spread_into(&targets, &everywhere, w, &mut cells);
         }
         Self::from_keyed(first.kinds.clone(), targets, cells)
     }
@@ -473,29 +482,52 @@ impl<S: Scalar> Compound<S> {
                 (_, b) => b,
             })
             .collect();
-        let mut keyed = HashMap::new();
-        q.spread_into(&common, &S::one(), &mut keyed);
         // p's exact dimensions stay exact in the result, whatever q is there.
         let result_grids: Vec<Option<Grid>> =
             (0..p.dims()).map(|d| p.grids[d].and(common[d])).collect();
+        // Per dimension, the common cells p probes: each of p's cells (an atom where p is
+        // exact) spread onto the common grid.
+        let probes = |i: usize, d: usize, parts: &mut Vec<(i64, f64)>| {
+            let width = if result_grids[d].is_some() {
+                p.widths[d]
+            } else {
+                0.0
+            };
+            parts.clear();
+            if let Some(g) = &common[d] {
+                g.spread(p.cell(i).0[d], width, parts);
+            }
+        };
+        // q is spread only over the box of cells p probes: a belief narrow beside a wide
+        // estimate probes few of the many fine cells q would spread onto.
+        let mut bounds = vec![(i64::MAX, i64::MIN); p.dims()];
+        let mut parts = Vec::new();
+        for i in 0..p.len() {
+            for (d, (lo, hi)) in bounds.iter_mut().enumerate() {
+                probes(i, d, &mut parts);
+                for &(k, _) in &parts {
+                    (*lo, *hi) = ((*lo).min(k), (*hi).max(k));
+                }
+            }
+        }
+        let within: Vec<Range<i64>> = bounds
+            .iter()
+            .map(|&(lo, hi)| lo..hi.saturating_add(1))
+            .collect();
+        let mut keyed = HashMap::new();
+        q.spread_into(&common, &within, &S::one(), &mut keyed);
         let mut cells = HashMap::new();
         let mut lists: Vec<Vec<(i64, i64, f64)>> = vec![Vec::new(); p.dims()];
-        let mut parts = Vec::new();
         for i in 0..p.len() {
             let (point, m) = p.cell(i);
             for (d, list) in lists.iter_mut().enumerate() {
                 list.clear();
                 let own = key_of(&None, point[d]);
+                probes(i, d, &mut parts);
                 match (&common[d], &result_grids[d]) {
                     (None, _) => list.push((own, own, 1.0)),
-                    (Some(g), None) => {
-                        g.spread(point[d], 0.0, &mut parts);
-                        list.extend(parts.iter().map(|&(k, f)| (own, k, f)));
-                    }
-                    (Some(g), Some(_)) => {
-                        g.spread(point[d], p.widths[d], &mut parts);
-                        list.extend(parts.iter().map(|&(k, f)| (k, k, f)));
-                    }
+                    (Some(_), None) => list.extend(parts.iter().map(|&(k, f)| (own, k, f))),
+                    (Some(_), Some(_)) => list.extend(parts.iter().map(|&(k, f)| (k, k, f))),
                 }
             }
             for_each_combination(&lists, &mut |choice: &[(i64, i64, f64)]| {

@@ -1015,23 +1015,13 @@ impl Checker<'_> {
         for place in &outs {
             self.mark_mutated(place, false);
         }
-        let is_in = |b: &Binding| ins.iter().any(|p| same_place(p, &b.place));
-        let is_out = |b: &Binding| outs.iter().any(|p| same_place(p, &b.place));
-        let in_bindings = scope
-            .bindings
-            .iter()
-            .filter(|b| is_in(b))
-            .cloned()
-            .collect();
-        let out_bindings = scope
-            .bindings
-            .iter()
-            .filter(|b| is_out(b))
-            .cloned()
-            .collect();
+        let bound = |places: &[Expr]| {
+            let named = |b: &&Binding| places.iter().any(|p| same_place(p, &b.place));
+            scope.bindings.iter().filter(named).cloned().collect()
+        };
         Some(StmtKind::ProbLoop(ProbLoop {
-            ins: in_bindings,
-            outs: out_bindings,
+            ins: bound(&ins),
+            outs: bound(&outs),
             private,
             body,
             implicit,
