@@ -401,3 +401,38 @@ fn compounds_do_not_depend_on_hash_order() {
         assert_eq!(build(), first);
     }
 }
+
+/// `#` of a narrow fine belief and a wide coarse estimate (BaLL's line 44 with its floor): the
+/// estimate is spread only where the belief is, and each of the belief's cells is weighted by
+/// the estimate's density there.
+#[test]
+fn compound_bayes_of_a_narrow_belief_and_a_wide_estimate() {
+    use ces_runtime::prob::DimKind::Float;
+    let weight = |x: f64, y: f64| 1.0 + x / 10.0 + y / 5.0;
+    // Cells centred on 0, 10, ..., 90 in both dimensions, 10 wide.
+    let mut acc = CompoundAccum::new(&[Float, Float]);
+    for i in 0..10 {
+        for j in 0..10 {
+            let (x, y) = (10.0 * i as f64, 10.0 * j as f64);
+            acc.add(&[x, y], weight(x, y));
+        }
+    }
+    let estimate = acc.finish(true).unwrap();
+    assert_eq!(estimate.cell_widths(), &[10.0, 10.0]);
+    // 0.2 by 0.1 cells across the estimate's cell edge at x = 15.
+    let belief = Compound::uniform(&[Float, Float], &[(14.0, 16.0), (20.0, 21.0)]).unwrap();
+    let post = belief.bayes(&estimate).unwrap();
+    assert_eq!(post.len(), belief.len());
+    let expected: Vec<f64> = belief
+        .iter()
+        .map(|(p, _)| weight(10.0 * (p[0] / 10.0).round(), 20.0))
+        .collect();
+    let total: f64 = expected.iter().sum();
+    for ((p, m), e) in post.iter().zip(&expected) {
+        assert!(
+            (m - e / total).abs() < 1e-9,
+            "{m} vs {} at {p:?}",
+            e / total
+        );
+    }
+}
