@@ -115,15 +115,24 @@ impl Trained<'_> {
                     }
                 }
                 StmtKind::ProbLoop(l) => {
-                    // The results' masses come from the inputs' masses; their values from
-                    // what the body assigns to the stand-ins.
+                    // The results' masses come from the inputs' masses and from those of
+                    // every probloop inside the body (their weights multiply this loop's,
+                    // even where they have no results of their own); the results' values
+                    // come from what the body assigns to the stand-ins.
+                    let mut feeds = false;
                     for b in &l.outs {
                         if self.feeds_training(&b.place) {
                             self.mark(b.dual);
-                            for i in &l.ins {
-                                self.mark_reads(&i.place);
-                            }
+                            feeds = true;
                         }
+                    }
+                    if feeds {
+                        l.ins.iter().for_each(|i| self.mark_reads(&i.place));
+                        walk_statements(&l.body.stmts, &mut |s| {
+                            if let StmtKind::ProbLoop(inner) = &s.kind {
+                                inner.ins.iter().for_each(|i| self.mark_reads(&i.place));
+                            }
+                        });
                     }
                     self.stmts(&l.body.stmts);
                 }
