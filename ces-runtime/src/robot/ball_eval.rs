@@ -77,7 +77,7 @@ impl BallEval {
             seed: number("CES_SEED")?.unwrap_or(0),
             episodes: small("CES_BALL_EPISODES")?,
             frames: small("CES_BALL_FRAMES")?,
-            held_out: small("CES_BALL_HELD_OUT")?.unwrap_or(2),
+            held_out: small("CES_BALL_HELD_OUT")?.unwrap_or(8),
             report: PathBuf::from(format!("{out}.report.json")),
             figures: Some(PathBuf::from(format!("{out}.figures"))),
         })
