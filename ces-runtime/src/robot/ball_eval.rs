@@ -353,14 +353,20 @@ pub fn evaluate(
     let world = World::load(&cfg.world)?;
     let (train, evaluation, training_episodes) = datasets(&world, cfg);
     let held_out = evaluation.records.len() - train.records.len();
-    let mut results = Vec::new();
+    // A thread each: approximators and the robot are per thread, so both start alike, and
+    // the two run side by side.
+    let mut runs = Vec::new();
     for main in [ball, baseline] {
         let (train, evaluation, seed) = (train.clone(), evaluation.clone(), cfg.seed);
-        // A thread each: approximators and the robot are per thread, so both start alike.
-        let run = std::thread::Builder::new()
-            .stack_size(64 << 20)
-            .spawn(move || run_method(main, train, evaluation, held_out, seed))
-            .map_err(|e| RobotError::Config(format!("cannot start a thread: {e}")))?;
+        runs.push(
+            std::thread::Builder::new()
+                .stack_size(64 << 20)
+                .spawn(move || run_method(main, train, evaluation, held_out, seed))
+                .map_err(|e| RobotError::Config(format!("cannot start a thread: {e}")))?,
+        );
+    }
+    let mut results = Vec::new();
+    for run in runs {
         results.push(
             run.join()
                 .map_err(|p| RobotError::Config(panic_message(p.as_ref())))?,
