@@ -531,12 +531,16 @@ impl Simulator {
             let ahead = rel.y * w.dir;
             let step = w.speed * h;
             if ahead > -reach && ahead < p.yield_cm + reach && rel.x.abs() < reach + 10.0 {
-                // Step aside, away from the robot, or the other way if the wall is there.
-                let mut side = if rel.x > 0.0 { -1.0 } else { 1.0 };
-                let next = w.pos.x + side * step;
-                if !(x_lo..=x_hi).contains(&next) {
-                    side = -side;
-                }
+                // Step aside, away from the robot, or to its other side if the wall leaves no
+                // room to pass on this one. Deciding by the room, not by the next step, keeps a
+                // walker at the wall from stepping to and fro in front of a waiting robot.
+                let clear = reach + 10.0;
+                let side = match (robot.x - x_lo >= clear, x_hi - robot.x >= clear) {
+                    (true, true) if rel.x > 0.0 => -1.0,
+                    (true, true) => 1.0,
+                    (true, false) => -1.0,
+                    _ => 1.0,
+                };
                 w.pos.x = (w.pos.x + side * step).clamp(x_lo, x_hi);
             } else {
                 w.pos.y += w.dir * step;
