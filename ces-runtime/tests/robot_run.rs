@@ -249,6 +249,46 @@ fn load_data_simulates_labelled_episodes() {
     assert_eq!(Dataset::generate(&w, 5), d);
 }
 
+/// How often each episode goes from more than 3 m below the corridor's middle to more than
+/// 3 m above it, or back.
+fn crossings(w: &World) -> Vec<usize> {
+    let d = Dataset::generate(w, 5);
+    let middle = w.corridor.length_cm as f32 / 2.0;
+    (0..w.dataset.episodes as i32)
+        .map(|episode| {
+            let zones = d
+                .records
+                .iter()
+                .filter(|r| r.episode_num == episode)
+                .filter_map(|r| match r.target.y - middle {
+                    dy if dy < -300.0 => Some(false),
+                    dy if dy > 300.0 => Some(true),
+                    _ => None,
+                });
+            let mut last = None;
+            zones
+                .filter(|&z| last.replace(z).is_some_and(|l| l != z))
+                .count()
+        })
+        .collect()
+}
+
+#[test]
+fn a_crossing_operator_drives_every_leg_through_the_middle() {
+    let mut w = corridor();
+    w.dataset.episodes = 6;
+    w.dataset.frames = 1000;
+    // 500 s at 20 cm/s: some seven legs of 6 m or more, each through the middle.
+    w.joystick.cross_cm = 300.0;
+    let crossing = crossings(&w);
+    assert!(crossing.iter().all(|&c| c >= 6), "{crossing:?}");
+    // Random points anywhere: many legs stay in one half.
+    w.joystick.cross_cm = 0.0;
+    let anywhere = crossings(&w);
+    let total = |c: &[usize]| c.iter().sum::<usize>();
+    assert!(4 * total(&anywhere) < 3 * total(&crossing), "{anywhere:?}");
+}
+
 #[test]
 fn world_files_are_checked() {
     World::load(&world_path("corridor_day2.toml")).unwrap();
@@ -261,6 +301,9 @@ fn world_files_are_checked() {
     assert!(err.to_string().contains("overlaps"), "{err}");
     let err = World::from_toml(&text.replace("\"x_target\",", "\"z_target\",")).unwrap_err();
     assert!(err.to_string().contains("z_target"), "{err}");
+    let crossing = text.replace("weave_cm = 50.0", "weave_cm = 50.0\ncross_cm = 1300.0");
+    let err = World::from_toml(&crossing).unwrap_err();
+    assert!(err.to_string().contains("joystick.cross_cm"), "{err}");
     // A world survives its own serialisation (it is stored in every log).
     let w = corridor();
     assert_eq!(World::from_toml(&w.to_toml()).unwrap(), w);

@@ -12,7 +12,7 @@ use super::camera::{self, normal, uniform, Appearance, Figure, Lighting, Visit};
 use super::geom::{wrap_angle, Segment, Vec2};
 use super::log::Frame;
 use super::sonar::{self, Circle};
-use super::world::{Gesture, World, WorldError};
+use super::world::{Gesture, World, WorldError, RANDOM_POINT_CLEAR_CM};
 use super::{Odometry, Pose, IMAGE_LEN, SONAR_COUNT};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -677,8 +677,16 @@ impl Simulator {
                     self.world.corridor.length_cm,
                     self.world.robot.radius_cm,
                 );
+                let (lo, hi) = (r + RANDOM_POINT_CLEAR_CM, l - r - RANDOM_POINT_CLEAR_CM);
+                let cross = self.world.joystick.cross_cm;
                 let x = js.rng.random_range(r + 30.0..w - r - 30.0);
-                let y = js.rng.random_range(r + 60.0..l - r - 60.0);
+                let y = if cross == 0.0 {
+                    js.rng.random_range(lo..hi)
+                } else if self.pose.y < l / 2.0 {
+                    js.rng.random_range(l / 2.0 + cross..hi)
+                } else {
+                    js.rng.random_range(lo..l / 2.0 - cross)
+                };
                 js.plan.push_back(Task::GoTo(Vec2::new(x, y)));
             } else if let Phase::Present { visit, .. } = &self.phase {
                 if js.planned != Some(self.mission) && visit.gesture != Gesture::None {

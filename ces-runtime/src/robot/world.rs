@@ -243,6 +243,9 @@ pub struct RulesSpec {
     pub button_delay_s: Range,
 }
 
+/// How far a random joystick point stays from the corridor's ends, beyond the robot's radius.
+pub(crate) const RANDOM_POINT_CLEAR_CM: f64 = 60.0;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct JoystickSpec {
@@ -262,6 +265,11 @@ pub struct JoystickSpec {
     /// delivery, so that a recording sees the robot across the corridor, not on one line.
     #[serde(default)]
     pub weave_cm: f64,
+    /// In a world without missions, how far past the corridor's middle each random point
+    /// lies, in the half the robot is not in; 0 (the default) draws points anywhere. With it,
+    /// every leg drives through the middle of the corridor.
+    #[serde(default)]
+    pub cross_cm: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -514,6 +522,14 @@ impl World {
         non_negative("joystick.react_s", j.react_s)?;
         non_negative("joystick.stop_cm", j.stop_cm)?;
         non_negative("joystick.weave_cm", j.weave_cm)?;
+        let half_free =
+            self.corridor.length_cm / 2.0 - self.robot.radius_cm - RANDOM_POINT_CLEAR_CM;
+        if !(0.0..half_free).contains(&j.cross_cm) {
+            return Err(WorldError(format!(
+                "joystick.cross_cm must be in [0, {half_free}): a random point must fit between \
+                 it and the corridor's end"
+            )));
+        }
         for (key, names) in [
             ("labels.live", &self.labels.live),
             ("labels.recorded", &self.labels.recorded),
