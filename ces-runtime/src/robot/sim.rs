@@ -530,16 +530,17 @@ impl Simulator {
             let rel = robot - w.pos;
             let ahead = rel.y * w.dir;
             let step = w.speed * h;
-            if ahead > -reach && ahead < p.yield_cm + reach && rel.x.abs() < reach + 10.0 {
+            let clear = reach + 10.0;
+            if ahead > -reach && ahead < p.yield_cm + reach && rel.x.abs() < clear {
                 // Step aside, away from the robot, or to its other side if the wall leaves no
                 // room to pass on this one. Deciding by the room, not by the next step, keeps a
                 // walker at the wall from stepping to and fro in front of a waiting robot.
-                let clear = reach + 10.0;
-                let side = match (robot.x - x_lo >= clear, x_hi - robot.x >= clear) {
-                    (true, true) if rel.x > 0.0 => -1.0,
-                    (true, true) => 1.0,
-                    (true, false) => -1.0,
-                    _ => 1.0,
+                let room_west = robot.x - x_lo >= clear;
+                let room_east = x_hi - robot.x >= clear;
+                let side = if room_west && (rel.x > 0.0 || !room_east) {
+                    -1.0
+                } else {
+                    1.0
                 };
                 w.pos.x = (w.pos.x + side * step).clamp(x_lo, x_hi);
             } else {
