@@ -220,8 +220,10 @@ fn run_method(
     if fault.is_none() {
         learn::set_frozen(true);
         let mut seen = 0;
-        learn::start_trace(Some(Box::new(move |_| {
-            seen += 1;
+        learn::start_trace(Some(Box::new(move |entry| {
+            if is_pose_belief(entry) {
+                seen += 1;
+            }
             if seen >= held_out {
                 end_of_run()
             }
@@ -230,6 +232,7 @@ fn run_method(
         let (end, _) = run_with_robot(Box::new(DatasetRobot(evaluation.clone())), main);
         evaluation_s = start.elapsed().as_secs_f64();
         trace = learn::take_trace();
+        trace.retain(is_pose_belief);
         if let RunEnd::Panicked(p) = end {
             fault = Some(panic_message(p.as_ref()));
         }
@@ -244,6 +247,12 @@ fn run_method(
         fault,
     );
     (report, trace)
+}
+
+/// Whether a trace entry is the belief over (x, y, θ) that Table 4's line 56 trains: a
+/// variant of the program may train other variables too, whose entries are not records.
+fn is_pose_belief(entry: &TraceEntry) -> bool {
+    entry.marginals.len() == 3
 }
 
 /// The circular mean of a heading distribution.
@@ -521,15 +530,17 @@ mod tests {
             ],
             target: vec![0.0; 3],
         };
-        let r = score(
-            &[entry(3.0, 4.0), entry(6.0, 8.0)],
-            &data,
-            2,
-            4,
-            2,
-            (1.0, 0.5),
-            None,
-        );
+        let mut trace = vec![
+            entry(3.0, 4.0),
+            TraceEntry {
+                name: "other".into(),
+                marginals: vec![vec![(1.0, 1.0)]],
+                target: vec![1.0],
+            },
+            entry(6.0, 8.0),
+        ];
+        trace.retain(is_pose_belief);
+        let r = score(&trace, &data, 2, 4, 2, (1.0, 0.5), None);
         assert_eq!(r.evaluated_records, 2);
         assert!((r.mean_error_cm - 7.5).abs() < 1e-9);
         assert!((r.p95_error_cm - 10.0).abs() < 1e-9);
