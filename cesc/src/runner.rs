@@ -7,6 +7,7 @@
 use std::hash::{DefaultHasher, Hash, Hasher};
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 #[derive(Clone, Debug, Default)]
 pub struct RunOptions {
@@ -77,10 +78,14 @@ pub fn build(rust_source: &str, options: &RunOptions) -> Result<PathBuf, BuildEr
         "[package]\nname = \"{name}\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\nces-runtime = {{ path = {:?} }}\n\n[profile.release]\nopt-level = 3\n\n[workspace]\n",
         runtime.display().to_string()
     );
-    std::fs::write(package.join("Cargo.toml"), manifest).map_err(io)?;
+    write_whole(&package.join("Cargo.toml"), &manifest).map_err(io)?;
     // The workspace's lock file pins the runtime's dependencies, so builds work offline.
-    std::fs::write(package.join("Cargo.lock"), include_str!("../../Cargo.lock")).map_err(io)?;
-    std::fs::write(package.join("src/main.rs"), rust_source).map_err(io)?;
+    write_whole(
+        &package.join("Cargo.lock"),
+        include_str!("../../Cargo.lock"),
+    )
+    .map_err(io)?;
+    write_whole(&package.join("src/main.rs"), rust_source).map_err(io)?;
     let target = cache.join("target");
     let mut log = String::new();
     let mut built = false;
@@ -118,10 +123,21 @@ pub fn build(rust_source: &str, options: &RunOptions) -> Result<PathBuf, BuildEr
     let profile = if options.debug { "debug" } else { "release" };
     let produced = target.join(profile).join(&name);
     // Copy, then rename: a concurrent run never sees a half-written binary.
-    let partial = binary.with_extension("partial");
+    let partial = binary.with_extension(format!("{}.partial", std::process::id()));
     std::fs::copy(&produced, &partial).map_err(io)?;
     std::fs::rename(&partial, &binary).map_err(io)?;
     Ok(binary)
+}
+
+/// Writes `contents` to a file of its own, then renames it to `path`: two `cesc run`s of one
+/// program share its package, and a plain write would let one's cargo read the other's
+/// half-written `main.rs`.
+fn write_whole(path: &Path, contents: &str) -> std::io::Result<()> {
+    static WRITES: AtomicUsize = AtomicUsize::new(0);
+    let writer = WRITES.fetch_add(1, Ordering::Relaxed);
+    let partial = path.with_extension(format!("{}-{writer}.partial", std::process::id()));
+    std::fs::write(&partial, contents)?;
+    std::fs::rename(&partial, path)
 }
 
 /// Sizes and modification times of the runtime's sources: a changed runtime means a rebuild.
@@ -141,5 +157,35 @@ fn fingerprint(dir: &Path, hasher: &mut DefaultHasher) {
         } else if let Ok(meta) = entry.metadata() {
             (path.to_string_lossy(), meta.len(), meta.modified().ok()).hash(hasher);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::write_whole;
+
+    /// Two runs of one program write the same package at once; whoever reads `main.rs` must
+    /// see one writer's whole file, never a truncated one.
+    #[test]
+    fn a_reader_never_sees_a_half_written_file() {
+        let dir = std::env::temp_dir().join(format!("cesc-write-whole-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("main.rs");
+        let contents = ["fn main() {}\n".repeat(20_000), "// x\n".repeat(50_000)];
+        write_whole(&path, &contents[0]).unwrap();
+        std::thread::scope(|scope| {
+            for text in &contents {
+                scope.spawn(|| {
+                    for _ in 0..50 {
+                        write_whole(&path, text).unwrap();
+                    }
+                });
+            }
+            for _ in 0..200 {
+                let read = std::fs::read_to_string(&path).unwrap();
+                assert!(contents.contains(&read), "read {} bytes", read.len());
+            }
+        });
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
