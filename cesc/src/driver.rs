@@ -3,7 +3,7 @@
 use crate::codegen;
 use crate::diagnostic::Diagnostic;
 use crate::sema::{self, ir::Program};
-use crate::source::{FileId, SourceMap};
+use crate::source::{FileId, SourceMap, Span};
 use crate::syntax::ast::TranslationUnit;
 use crate::syntax::preprocess::{preprocess, PreprocessOptions};
 use crate::syntax::token::{Dialect, Token};
@@ -106,6 +106,24 @@ impl Session {
     pub fn compile(&mut self, options: &Options) -> Option<String> {
         let program = self.check(options)?;
         Some(self.generate(&program, options))
+    }
+
+    /// Whether `program` can be run: an executable starts at `main`. (`check` and `build` also
+    /// take a file of functions alone, for a Rust program to call: docs/cli.md.)
+    pub fn require_main(&mut self, program: &Program) -> bool {
+        if program.main.is_some() {
+            return true;
+        }
+        let start = Span::new(self.entry, 0..0);
+        let error = Diagnostic::error(
+            "E0231",
+            format!("`{}` defines no `main` function", self.file_name()),
+            start,
+            "a program starts at its `main`, and this file has none",
+        )
+        .with_note("`cesc run` builds an executable; `cesc build` also compiles functions alone");
+        self.diagnostics.push(error);
+        false
     }
 
     /// Rust source for a program [`Session::check`] gave.

@@ -479,6 +479,19 @@ static EXPLANATIONS: &[Explanation] = &[
         "e0230.c",
         "int read_sensor(void);\n\nint main(void) {\n    return read_sensor();\n}\n",
     ),
+    Explanation {
+        code: "E0231",
+        title: "program without a `main` function",
+        text: "`cesc run` builds an executable, and an executable starts at `main`, but the file \
+               defines no function of that name (an empty file, or a misspelt `main`). Define \
+               `main`. A file of functions alone is fine for `cesc check` and `cesc build`, whose \
+               Rust a program of your own can call.",
+        example: None,
+        no_example: Some(
+            "only `cesc run` asks for `main`; the examples here are checked as `cesc build` \
+             compiles them, which takes a file of functions alone",
+        ),
+    },
     // ---- Statements and expressions ----------------------------------------------------------
     ex(
         "E0301",

@@ -218,7 +218,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             args,
         } => {
             let (mut session, options) = open(&input)?;
-            let rust = session.compile(&options);
+            let program = session
+                .check(&options)
+                .filter(|program| session.require_main(program));
+            let rust = program.map(|program| session.generate(&program, &options));
             report(&session);
             let Some(rust) = rust else {
                 return Ok(ExitCode::from(1));
