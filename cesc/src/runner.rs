@@ -123,7 +123,7 @@ pub fn build(rust_source: &str, options: &RunOptions) -> Result<PathBuf, BuildEr
     let profile = if options.debug { "debug" } else { "release" };
     let produced = target.join(profile).join(&name);
     // Copy, then rename: a concurrent run never sees a half-written binary.
-    let partial = binary.with_extension(format!("{}.partial", std::process::id()));
+    let partial = partial_path(&binary);
     std::fs::copy(&produced, &partial).map_err(io)?;
     std::fs::rename(&partial, &binary).map_err(io)?;
     Ok(binary)
@@ -133,11 +133,17 @@ pub fn build(rust_source: &str, options: &RunOptions) -> Result<PathBuf, BuildEr
 /// program share its package, and a plain write would let one's cargo read the other's
 /// half-written `main.rs`.
 fn write_whole(path: &Path, contents: &str) -> std::io::Result<()> {
-    static WRITES: AtomicUsize = AtomicUsize::new(0);
-    let writer = WRITES.fetch_add(1, Ordering::Relaxed);
-    let partial = path.with_extension(format!("{}-{writer}.partial", std::process::id()));
+    let partial = partial_path(path);
     std::fs::write(&partial, contents)?;
     std::fs::rename(&partial, path)
+}
+
+/// A name beside `path` that no other writer uses: this process's id and a count of its
+/// writes (threads of one process write too).
+fn partial_path(path: &Path) -> PathBuf {
+    static WRITES: AtomicUsize = AtomicUsize::new(0);
+    let writer = WRITES.fetch_add(1, Ordering::Relaxed);
+    path.with_extension(format!("{}-{writer}.partial", std::process::id()))
 }
 
 /// Sizes and modification times of the runtime's sources: a changed runtime means a rebuild.
