@@ -35,6 +35,12 @@ impl ErrorStats {
     pub fn mean(&self) -> Option<f64> {
         (self.count > 0).then(|| self.sum / self.count as f64)
     }
+
+    /// Adds another run's statistics to these.
+    pub fn absorb(&mut self, other: ErrorStats) {
+        self.count += other.count;
+        self.sum += other.sum;
+    }
 }
 
 /// Which approximators a `name <- target` statement may change.
@@ -407,6 +413,17 @@ fn step(error: &Dual, teacher: Option<&str>) -> Result<(), LearnError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn absorbed_statistics_weigh_each_error_once() {
+        // One log with three errors of 1, another with one of 5: the mean is 2, not 5 or 3.
+        let mut pooled = ErrorStats { count: 3, sum: 3.0 };
+        pooled.absorb(ErrorStats { count: 1, sum: 5.0 });
+        assert_eq!(pooled.mean(), Some(2.0));
+        let mut empty = ErrorStats::default();
+        empty.absorb(ErrorStats::default());
+        assert_eq!(empty.mean(), None);
+    }
 
     #[test]
     fn estimates_are_recorded_only_while_asked_for() {

@@ -17,7 +17,7 @@ use super::log::{Frame, Log, LogWriter};
 use super::sim::{Driver, RunMetrics, Simulator};
 use super::world::{Gesture, Mission, World};
 use super::{run_with_robot, RunEnd};
-use crate::learn::{self, Credit, Estimate};
+use crate::learn::{self, Credit, ErrorStats, Estimate};
 
 /// What the workflow runs on and where it writes.
 #[derive(Debug, Clone)]
@@ -206,26 +206,49 @@ pub struct Report {
     pub evaluation: Vec<RunMetrics>,
 }
 
-/// Runs `main` over `log` once (to its end), returning each trained variable's mean error and,
+/// What one epoch's passes measured: each trained variable's errors and, where asked for, what
+/// each `<-` estimated, pooled over the logs, so that a variable trained in more than one log
+/// (a tour and a gesture session alike) is judged on all of them, not on the last one.
+#[derive(Default)]
+struct Measured {
+    errors: BTreeMap<String, ErrorStats>,
+    estimates: BTreeMap<String, Vec<Estimate>>,
+}
+
+impl Measured {
+    fn absorb(&mut self, other: Measured) {
+        for (name, stats) in other.errors {
+            self.errors.entry(name).or_default().absorb(stats);
+        }
+        for (name, list) in other.estimates {
+            self.estimates.entry(name).or_default().extend(list);
+        }
+    }
+
+    /// Each variable's mean error.
+    fn mean_errors(&self) -> BTreeMap<String, f64> {
+        self.errors
+            .iter()
+            .filter_map(|(name, s)| Some((name.clone(), s.mean()?)))
+            .collect()
+    }
+}
+
+/// Runs `main` over `log` once (to its end), returning each trained variable's errors and,
 /// with `estimates`, what each `<-` estimated.
-fn pass(
-    main: fn() -> i32,
-    log: &Log,
-    estimates: bool,
-) -> (BTreeMap<String, f64>, BTreeMap<String, Vec<Estimate>>) {
+fn pass(main: fn() -> i32, log: &Log, estimates: bool) -> Measured {
     learn::take_error_stats();
     learn::record_estimates(estimates);
     let (end, _) = run_with_robot(Box::new(ReplayRobot::new(log.clone())), main);
     if let RunEnd::Panicked(payload) = end {
         std::panic::resume_unwind(payload);
     }
-    let recorded = learn::take_estimates();
+    let estimates = learn::take_estimates();
     learn::record_estimates(false);
-    let errors = learn::take_error_stats()
-        .into_iter()
-        .filter_map(|(name, s)| Some((name, s.mean()?)))
-        .collect();
-    (errors, recorded)
+    Measured {
+        errors: learn::take_error_stats(),
+        estimates,
+    }
 }
 
 /// Keeps only the labels called `names`.
@@ -555,17 +578,17 @@ fn train(
     learn::set_credit(p.credit);
     for epoch in 1..=p.max_epochs {
         learn::set_frozen(false);
-        let mut training = BTreeMap::new();
+        let mut trained = Measured::default();
         for log in train {
-            training.extend(pass(main, log, false).0);
+            trained.absorb(pass(main, log, false));
         }
         learn::set_frozen(true);
-        let (mut validation, mut estimates) = (BTreeMap::new(), BTreeMap::new());
+        let mut validated = Measured::default();
         for log in valid {
-            let (errors, estimated) = pass(main, log, true);
-            validation.extend(errors);
-            estimates.extend(estimated);
+            validated.absorb(pass(main, log, true));
         }
+        let (training, validation) = (trained.mean_errors(), validated.mean_errors());
+        let estimates = validated.estimates;
         let first = epochs.first().map_or(&validation, |e| &e.validation);
         let relative = |name: &String| match (validation.get(name), first.get(name)) {
             (Some(e), Some(f)) if *f > 0.0 => e / f,
@@ -699,7 +722,7 @@ pub fn run_pipeline(main: fn() -> i32, p: &Pipeline) -> Result<Report, RobotErro
                 p.test_images,
                 &p.file(".images-test.mcap"),
             )?;
-            Some(gesture_score(&pass(main, &day2, true).1))
+            Some(gesture_score(&pass(main, &day2, true).estimates))
         }
         None => None,
     };
