@@ -217,6 +217,12 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             robot,
             args,
         } => {
+            // --world beats $CES_WORLD, which beats the default world. A world the user named
+            // must exist before anything is built, whether or not the program asks for it.
+            let world = match world.or_else(|| std::env::var_os("CES_WORLD").map(PathBuf::from)) {
+                Some(path) => Some(require_file(path, "world file")?),
+                None => runner::default_world(),
+            };
             let (mut session, options) = open(&input)?;
             let program = session
                 .check(&options)
@@ -241,13 +247,6 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             runtime_args.push("--ces--".to_string());
             runtime_args.extend(args);
-            // --world beats $CES_WORLD, which beats the default world.
-            let world = world.or_else(|| {
-                std::env::var_os("CES_WORLD")
-                    .is_none()
-                    .then(runner::default_world)
-                    .flatten()
-            });
             if let Some(mode) = robot {
                 // SAFETY: cesc is single-threaded here, just before it replaces itself.
                 unsafe { std::env::set_var("CES_ROBOT", mode) };
@@ -282,6 +281,15 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             print!("{text}");
             Ok(ExitCode::SUCCESS)
         }
+    }
+}
+
+/// `path` if it names a file that can be opened, else the message saying why not.
+fn require_file(path: PathBuf, what: &str) -> Result<PathBuf, String> {
+    match std::fs::File::open(&path).and_then(|f| f.metadata()) {
+        Ok(meta) if meta.is_file() => Ok(path),
+        Ok(_) => Err(format!("the {what} `{}` is not a file", path.display())),
+        Err(e) => Err(format!("cannot read the {what} `{}`: {e}", path.display())),
     }
 }
 
