@@ -220,7 +220,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             // --world beats $CES_WORLD, which beats the default world. A world the user named
             // must exist before anything is built, whether or not the program asks for it.
             let world = match world.or_else(|| std::env::var_os("CES_WORLD").map(PathBuf::from)) {
-                Some(path) => Some(require_file(path, "world file")?),
+                Some(path) => Some(readable_world(path)?),
                 None => runner::default_world(),
             };
             let (mut session, options) = open(&input)?;
@@ -284,12 +284,15 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
     }
 }
 
-/// `path` if it names a file that can be opened, else the message saying why not.
-fn require_file(path: PathBuf, what: &str) -> Result<PathBuf, String> {
+/// `path` if it names a world file that can be opened, else the message saying why not.
+fn readable_world(path: PathBuf) -> Result<PathBuf, String> {
     match std::fs::File::open(&path).and_then(|f| f.metadata()) {
         Ok(meta) if meta.is_file() => Ok(path),
-        Ok(_) => Err(format!("the {what} `{}` is not a file", path.display())),
-        Err(e) => Err(format!("cannot read the {what} `{}`: {e}", path.display())),
+        Ok(_) => Err(format!("the world file `{}` is not a file", path.display())),
+        Err(e) => Err(format!(
+            "cannot read the world file `{}`: {e}",
+            path.display()
+        )),
     }
 }
 
