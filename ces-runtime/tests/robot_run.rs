@@ -304,6 +304,17 @@ fn world_files_are_checked() {
     let crossing = text.replace("weave_cm = 50.0", "weave_cm = 50.0\ncross_cm = 1300.0");
     let err = World::from_toml(&crossing).unwrap_err();
     assert!(err.to_string().contains("joystick.cross_cm"), "{err}");
+    let scenery = "auto_white_balance = true\n[camera.scenery]\nceiling_cm = 100.0\n\
+        ceiling_rgb = [0.9, 0.9, 0.9]\ndoor_rgb = [0.4, 0.3, 0.2]\ndoor_height_cm = 210.0\n\
+        cross_wall_shade = 0.8\nlight_rgb = [1.0, 1.0, 1.0]\nlight_size_cm = 60.0\n\
+        light_spacing_cm = 300.0";
+    let low_ceiling = text.replace("auto_white_balance = true", scenery);
+    let err = World::from_toml(&low_ceiling).unwrap_err();
+    assert!(
+        err.to_string().contains("camera.scenery.ceiling_cm"),
+        "{err}"
+    );
+    World::from_toml(&low_ceiling.replace("ceiling_cm = 100.0", "ceiling_cm = 270.0")).unwrap();
     // A world survives its own serialisation (it is stored in every log).
     let w = corridor();
     assert_eq!(World::from_toml(&w.to_toml()).unwrap(), w);

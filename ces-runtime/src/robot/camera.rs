@@ -1,11 +1,14 @@
 //! The camera: a pinhole camera tilted up by `tilt_deg`, whose picture is sub-sampled to
-//! 10 × 10 RGB. It sees wall above the horizon and floor below, and people as flat frontal
-//! figures (legs, torso, head, two arms with hands) in perspective. The carrier raises an arm to gesture;
+//! 10 × 10 RGB. It sees people as flat frontal figures (legs, torso, head, two arms with hands)
+//! in perspective, in front of the corridor when the world describes its scenery (walls with
+//! doors and niches, end walls, floor, a ceiling with lights), else in front of wall above the
+//! horizon and floor below. The carrier raises an arm to gesture;
 //! since he faces the robot, his left hand appears on the image's right. Lighting (brightness,
 //! colour cast, a left-right slope, flicker) and pixel noise vary as the world file says.
 
-use super::world::{CameraSpec, CarrierSpec, Gesture, Range, Rgb, World};
-use super::{IMAGE_HEIGHT, IMAGE_LEN, IMAGE_WIDTH};
+use super::geom::{Segment, Vec2};
+use super::world::{CameraSpec, CarrierSpec, Gesture, Range, Rgb, SceneSpec, World};
+use super::{Pose, IMAGE_HEIGHT, IMAGE_LEN, IMAGE_WIDTH};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -118,6 +121,121 @@ impl Visit {
     }
 }
 
+/// The corridor's surfaces, for drawing what the camera sees behind the people.
+#[derive(Debug, Clone)]
+pub(crate) struct Scenery {
+    spec: SceneSpec,
+    wall_rgb: Rgb,
+    floor_rgb: Rgb,
+    width: f64,
+    surfaces: Vec<(Segment, Surface)>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Surface {
+    /// Along the corridor, lit as `wall_rgb`.
+    LongWall,
+    /// Facing along the corridor: shaded by `cross_wall_shade`.
+    CrossWall,
+    /// The back of a recess, holding a door.
+    Door,
+}
+
+impl Scenery {
+    /// The scenery of `world`, if its camera has any.
+    pub fn new(world: &World) -> Option<Scenery> {
+        let spec = world.camera.scenery.clone()?;
+        let width = world.corridor.width_cm;
+        let surfaces = world
+            .geometry()
+            .walls
+            .into_iter()
+            .map(|wall| {
+                let surface = if wall.a.x != wall.b.x {
+                    Surface::CrossWall
+                } else if (0.0..=width).contains(&wall.a.x) {
+                    Surface::LongWall
+                } else {
+                    Surface::Door
+                };
+                (wall, surface)
+            })
+            .collect();
+        Some(Scenery {
+            spec,
+            wall_rgb: world.camera.wall_rgb,
+            floor_rgb: world.camera.floor_rgb,
+            width,
+            surfaces,
+        })
+    }
+
+    /// What the camera at `eye`, `height` cm above the floor, sees along the horizontal unit
+    /// direction `dir`, the ray rising `rise` cm per cm of horizontal distance.
+    fn colour(&self, eye: Vec2, height: f64, dir: Vec2, rise: f64) -> Rgb {
+        let nearest = self
+            .surfaces
+            .iter()
+            .filter_map(|(wall, surface)| Some((wall.ray_hit(eye, dir)?.distance, *surface)))
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        let spec = &self.spec;
+        if let Some((distance, surface)) = nearest {
+            let z = height + rise * distance;
+            if (0.0..=spec.ceiling_cm).contains(&z) {
+                return match surface {
+                    Surface::LongWall => self.wall_rgb,
+                    Surface::CrossWall => self.wall_rgb.map(|c| c * spec.cross_wall_shade),
+                    Surface::Door if z < spec.door_height_cm => spec.door_rgb,
+                    Surface::Door => self.wall_rgb,
+                };
+            }
+        }
+        if rise <= 0.0 {
+            return self.floor_rgb;
+        }
+        let above = eye + dir * ((spec.ceiling_cm - height) / rise);
+        let half = spec.light_size_cm / 2.0;
+        let along = (above.y - spec.light_spacing_cm / 2.0).rem_euclid(spec.light_spacing_cm);
+        let under_light = (above.x - self.width / 2.0).abs() <= half
+            && along.min(spec.light_spacing_cm - along) <= half;
+        if under_light {
+            spec.light_rgb
+        } else {
+            spec.ceiling_rgb
+        }
+    }
+}
+
+/// What the camera sees where no figure is.
+#[derive(Clone, Copy)]
+pub(crate) enum Backdrop<'a> {
+    /// `wall_rgb` above the horizon, `floor_rgb` below it.
+    Plain,
+    /// The corridor, seen from this pose.
+    Corridor(&'a Scenery, Pose),
+}
+
+impl<'a> Backdrop<'a> {
+    /// The corridor from `pose` if there is scenery, else the plain backdrop.
+    pub fn at(scenery: Option<&'a Scenery>, pose: Pose) -> Backdrop<'a> {
+        scenery.map_or(Backdrop::Plain, |s| Backdrop::Corridor(s, pose))
+    }
+
+    fn colour(&self, spec: &CameraSpec, ray: &Ray) -> Rgb {
+        match self {
+            Backdrop::Plain if ray.up > 0.0 => spec.wall_rgb,
+            Backdrop::Plain => spec.floor_rgb,
+            Backdrop::Corridor(scenery, pose) => {
+                let horizontal = Vec2::unit(pose.theta) * ray.ahead
+                    + Vec2::unit(pose.theta + std::f64::consts::FRAC_PI_2) * ray.left;
+                let run = horizontal.norm().max(1e-9);
+                let eye = Vec2::new(pose.x, pose.y);
+                scenery.colour(eye, spec.height_cm, horizontal * (1.0 / run), ray.up / run)
+            }
+        }
+    }
+}
+
 /// Whether a figure at this position is in the picture (for the gesture labels).
 pub(crate) fn in_view(spec: &CameraSpec, depth: f64, lateral: f64) -> bool {
     depth > MIN_DEPTH_CM
@@ -135,6 +253,7 @@ pub(crate) fn render(
     spec: &CameraSpec,
     light: &Lighting,
     figures: &[Figure],
+    backdrop: Backdrop,
     rng: &mut impl Rng,
 ) -> [f32; IMAGE_LEN] {
     let half_tan = (spec.fov_deg.to_radians() / 2.0).tan();
@@ -166,11 +285,7 @@ pub(crate) fn render(
                     let colour = near_first
                         .iter()
                         .find_map(|f| figure_colour(f, &ray, spec.height_cm))
-                        .unwrap_or(if ray.up > 0.0 {
-                            spec.wall_rgb
-                        } else {
-                            spec.floor_rgb
-                        });
+                        .unwrap_or_else(|| backdrop.colour(spec, &ray));
                     for ch in 0..3 {
                         sum[ch] += colour[ch];
                     }
@@ -269,12 +384,22 @@ pub struct GestureSample {
 }
 
 /// `n` pictures of the carrier showing the four gestures in turn, each with its own clothes,
-/// lighting, position and arm pose drawn from `world`'s distributions, and no one else in view:
-/// a gesture data set (a world file with other clothes and lighting gives an independent test
+/// lighting, position and arm pose drawn from `world`'s distributions, and no one else in view,
+/// the robot standing at home: a gesture data set (a world file with other clothes and lighting gives an independent test
 /// set, as the paper's second day did).
 pub fn gesture_samples(world: &World, seed: u64, n: usize) -> Vec<GestureSample> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let carrier = &world.carrier;
+    let scenery = Scenery::new(world);
+    let home = &world.locations.home;
+    let backdrop = Backdrop::at(
+        scenery.as_ref(),
+        Pose {
+            x: home.x_cm,
+            y: home.y_cm,
+            theta: home.heading_deg.to_radians(),
+        },
+    );
     (0..n)
         .map(|i| {
             let gesture = Gesture::ALL[i % Gesture::ALL.len()];
@@ -289,7 +414,7 @@ pub fn gesture_samples(world: &World, seed: u64, n: usize) -> Vec<GestureSample>
                 right_arm_deg,
             };
             GestureSample {
-                image: render(&world.camera, &light, &[figure], &mut rng),
+                image: render(&world.camera, &light, &[figure], backdrop, &mut rng),
                 gesture,
             }
         })
@@ -306,4 +431,90 @@ pub(crate) fn uniform(rng: &mut impl Rng, r: Range) -> f64 {
 
 pub(crate) fn normal(rng: &mut impl Rng) -> f64 {
     rng.sample(StandardNormal)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The default corridor with scenery, lit evenly and without noise or white balance, so
+    /// that a pixel is exactly the colour of what it sees.
+    fn noiseless_world() -> World {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../programs/worlds/corridor.toml");
+        let mut world = World::load(&path).unwrap();
+        let cam = &mut world.camera;
+        cam.flicker_sd = 0.0;
+        cam.pixel_noise_sd = 0.0;
+        cam.auto_white_balance = false;
+        cam.scenery = Some(SceneSpec {
+            ceiling_cm: 270.0,
+            ceiling_rgb: [0.9, 0.9, 0.9],
+            door_rgb: [0.45, 0.3, 0.2],
+            door_height_cm: 210.0,
+            cross_wall_shade: 0.5,
+            light_rgb: [1.0, 1.0, 1.0],
+            light_size_cm: 60.0,
+            light_spacing_cm: 300.0,
+        });
+        world.validate().unwrap();
+        world
+    }
+
+    /// The pixel just above and left of the optical axis, seen from (x, y) facing `heading_deg`.
+    fn pixel_left_of_axis(world: &World, x: f64, y: f64, heading_deg: f64) -> [f32; 3] {
+        let scenery = Scenery::new(world);
+        let pose = Pose {
+            x,
+            y,
+            theta: heading_deg.to_radians(),
+        };
+        let light = Lighting {
+            brightness: 1.0,
+            tint: [1.0; 3],
+            gradient: 0.0,
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        let backdrop = Backdrop::at(scenery.as_ref(), pose);
+        let image = render(&world.camera, &light, &[], backdrop, &mut rng);
+        let at = ((IMAGE_HEIGHT / 2 - 1) * IMAGE_WIDTH + IMAGE_WIDTH / 2 - 1) * 3;
+        [image[at], image[at + 1], image[at + 2]]
+    }
+
+    fn as_pixel(c: Rgb) -> [f32; 3] {
+        c.map(|v| v as f32)
+    }
+
+    #[test]
+    fn the_end_wall_fills_the_middle_of_the_picture_only_when_near() {
+        let world = noiseless_world();
+        let end_wall = as_pixel(world.camera.wall_rgb.map(|c| c * 0.5));
+        assert_eq!(pixel_left_of_axis(&world, 125.0, 2450.0, 90.0), end_wall);
+        assert_ne!(pixel_left_of_axis(&world, 125.0, 1000.0, 90.0), end_wall);
+        assert_eq!(pixel_left_of_axis(&world, 125.0, 150.0, 270.0), end_wall);
+    }
+
+    #[test]
+    fn a_door_is_seen_only_where_the_wall_has_one() {
+        let world = noiseless_world();
+        let door = as_pixel([0.45, 0.3, 0.2]);
+        // West doors are centred at y = 650 and 1050; facing west, "left" is south.
+        assert_eq!(pixel_left_of_axis(&world, 125.0, 1060.0, 180.0), door);
+        assert_eq!(
+            pixel_left_of_axis(&world, 125.0, 850.0, 180.0),
+            as_pixel(world.camera.wall_rgb)
+        );
+        // The niche at y = 1450 on the east wall has a door at its back, here 110 cm away.
+        assert_eq!(pixel_left_of_axis(&world, 200.0, 1440.0, 0.0), door);
+    }
+
+    #[test]
+    fn without_scenery_the_picture_does_not_depend_on_the_pose() {
+        let mut world = noiseless_world();
+        world.camera.scenery = None;
+        let plain = as_pixel(world.camera.wall_rgb);
+        for (x, y, heading) in [(125.0, 2450.0, 90.0), (125.0, 1060.0, 180.0)] {
+            assert_eq!(pixel_left_of_axis(&world, x, y, heading), plain);
+        }
+    }
 }

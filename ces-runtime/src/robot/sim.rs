@@ -8,7 +8,9 @@
 //! reads; sonar and camera noise use a stream positioned at the frame's index, so a frame's
 //! readings do not depend on which sensors were read before it.
 
-use super::camera::{self, normal, uniform, Appearance, Figure, Lighting, Visit};
+use super::camera::{
+    self, normal, uniform, Appearance, Backdrop, Figure, Lighting, Scenery, Visit,
+};
 use super::geom::{wrap_angle, Segment, Vec2};
 use super::log::Frame;
 use super::sonar::{self, Circle};
@@ -144,6 +146,7 @@ struct View {
 pub struct Simulator {
     world: World,
     walls: Vec<Segment>,
+    scenery: Option<Scenery>,
     seed: u64,
     frame: u64,
     time: f64,
@@ -174,6 +177,7 @@ impl Simulator {
     pub fn new(world: World, seed: u64, driver: Driver) -> Result<Simulator, WorldError> {
         world.validate()?;
         let walls = world.geometry().walls;
+        let scenery = Scenery::new(&world);
         let home = &world.locations.home;
         let pose = Pose {
             x: home.x_cm,
@@ -216,6 +220,7 @@ impl Simulator {
         Ok(Simulator {
             world,
             walls,
+            scenery,
             seed,
             frame: 0,
             time: 0.0,
@@ -658,7 +663,14 @@ impl Simulator {
                     right_arm_deg,
                 });
             }
-            let image = camera::render(&self.world.camera, &self.lighting, &figures, &mut rng);
+            let backdrop = Backdrop::at(self.scenery.as_ref(), self.pose);
+            let image = camera::render(
+                &self.world.camera,
+                &self.lighting,
+                &figures,
+                backdrop,
+                &mut rng,
+            );
             self.view_cache = Some(View {
                 image,
                 left: labels.0,

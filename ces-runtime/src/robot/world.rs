@@ -180,6 +180,30 @@ pub struct CameraSpec {
     /// that its mean is mid-grey (the grey-world rule), before the values are clipped.
     #[serde(default)]
     pub auto_white_balance: bool,
+    /// The corridor behind the people; without it the camera sees `wall_rgb` above the
+    /// horizon and `floor_rgb` below it wherever it stands.
+    #[serde(default)]
+    pub scenery: Option<SceneSpec>,
+}
+
+/// What the camera sees of the corridor: its walls (`wall_rgb`) with the world's doors and
+/// niches, its end walls, its floor (`floor_rgb`) and a ceiling with lights.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneSpec {
+    pub ceiling_cm: f64,
+    pub ceiling_rgb: Rgb,
+    /// Every recess's back wall holds a door this high.
+    pub door_rgb: Rgb,
+    pub door_height_cm: f64,
+    /// The brightness of surfaces facing along the corridor (end walls, the sides of
+    /// recesses) relative to the long walls, which the ceiling lights graze.
+    pub cross_wall_shade: f64,
+    /// Square light panels on the corridor's centre line, the first `light_spacing_cm / 2`
+    /// from the south end.
+    pub light_rgb: Rgb,
+    pub light_size_cm: f64,
+    pub light_spacing_cm: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -478,6 +502,22 @@ impl World {
         non_negative("camera.tint_sd", cam.tint_sd)?;
         non_negative("camera.flicker_sd", cam.flicker_sd)?;
         non_negative("camera.pixel_noise_sd", cam.pixel_noise_sd)?;
+        if let Some(scene) = &cam.scenery {
+            positive("camera.scenery.ceiling_cm", scene.ceiling_cm)?;
+            if scene.ceiling_cm <= cam.height_cm {
+                return Err(WorldError(format!(
+                    "camera.scenery.ceiling_cm = {} must be above camera.height_cm = {}",
+                    scene.ceiling_cm, cam.height_cm
+                )));
+            }
+            colour("camera.scenery.ceiling_rgb", scene.ceiling_rgb)?;
+            colour("camera.scenery.door_rgb", scene.door_rgb)?;
+            colour("camera.scenery.light_rgb", scene.light_rgb)?;
+            positive("camera.scenery.door_height_cm", scene.door_height_cm)?;
+            non_negative("camera.scenery.cross_wall_shade", scene.cross_wall_shade)?;
+            positive("camera.scenery.light_size_cm", scene.light_size_cm)?;
+            positive("camera.scenery.light_spacing_cm", scene.light_spacing_cm)?;
+        }
         let p = &self.people;
         positive("people.radius_cm", p.radius_cm)?;
         range("people.speed_cm_s", p.speed_cm_s)?;
