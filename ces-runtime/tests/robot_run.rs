@@ -291,7 +291,22 @@ fn a_crossing_operator_drives_every_leg_through_the_middle() {
 
 #[test]
 fn world_files_are_checked() {
-    World::load(&world_path("corridor_day2.toml")).unwrap();
+    // corridor_day2.toml extends corridor.toml: every key not in it is corridor.toml's.
+    let day1 = corridor();
+    let day2 = World::load(&world_path("corridor_day2.toml")).unwrap();
+    assert_eq!(day2.name, "corridor_day2");
+    assert_eq!(day2.camera.brightness, [0.7, 1.05]);
+    assert_eq!(day2.camera.fov_deg, day1.camera.fov_deg);
+    assert_eq!(day2.carrier.trousers[0], [0.25, 0.25, 0.40]);
+    assert_eq!(day2.carrier.skin, day1.carrier.skin);
+    assert_eq!(
+        (day2.sonar, day2.odometry),
+        (day1.sonar.clone(), day1.odometry.clone())
+    );
+    assert_eq!(day2.missions.len(), 4);
+    assert_ne!(day2.missions, day1.missions);
+    let scenery = World::load(&world_path("corridor_scenery.toml")).unwrap();
+    assert!(scenery.camera.scenery.is_some() && day1.camera.scenery.is_none());
     let text = std::fs::read_to_string(world_path("corridor.toml")).unwrap();
     let err = World::from_toml(&text.replace("cone_deg", "cone_degrees")).unwrap_err();
     assert!(err.to_string().contains("cone_degrees"), "{err}");
@@ -318,6 +333,30 @@ fn world_files_are_checked() {
     // A world survives its own serialisation (it is stored in every log).
     let w = corridor();
     assert_eq!(World::from_toml(&w.to_toml()).unwrap(), w);
+}
+
+#[test]
+fn a_world_that_extends_another_names_what_is_wrong() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: &str| std::fs::write(dir.path().join(name), text).unwrap();
+    write("a.toml", "extends = \"b.toml\"\n");
+    write("b.toml", "extends = \"a.toml\"\n");
+    let err = World::load(&dir.path().join("a.toml")).unwrap_err();
+    assert!(err.to_string().contains("a cycle?"), "{err}");
+    write("c.toml", "extends = \"missing.toml\"\n");
+    let err = World::load(&dir.path().join("c.toml")).unwrap_err();
+    assert!(err.to_string().contains("cannot read") && err.to_string().contains("missing.toml"));
+    let base = std::fs::read_to_string(world_path("corridor.toml")).unwrap();
+    write("corridor.toml", &base);
+    write("d.toml", "extends = \"corridor.toml\"\n[sonar]\nrays = 4\n");
+    let err = World::load(&dir.path().join("d.toml")).unwrap_err();
+    assert!(err.to_string().contains("d.toml") && err.to_string().contains("sonar.rays"));
+    write(
+        "e.toml",
+        "extends = \"corridor.toml\"\n[sonar]\ncone_degrees = 4.0\n",
+    );
+    let err = World::load(&dir.path().join("e.toml")).unwrap_err();
+    assert!(err.to_string().contains("cone_degrees"), "{err}");
 }
 
 #[test]

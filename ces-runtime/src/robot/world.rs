@@ -399,6 +399,56 @@ impl fmt::Display for WorldError {
 
 impl std::error::Error for WorldError {}
 
+fn read_world_file(path: &Path) -> Result<String, WorldError> {
+    std::fs::read_to_string(path)
+        .map_err(|e| WorldError(format!("cannot read {}: {e}", path.display())))
+}
+
+fn toml_error(e: toml::de::Error) -> WorldError {
+    WorldError(e.to_string())
+}
+
+/// How many files an `extends` chain may have: more is taken to be a cycle.
+const MAX_EXTENDS: usize = 8;
+
+/// `table`, read from `path`, on top of the world it extends (and that one on top of its own).
+fn merged_world_table(
+    path: &Path,
+    mut table: toml::Table,
+    depth: usize,
+) -> Result<toml::Table, WorldError> {
+    let Some(base) = table.remove("extends") else {
+        return Ok(table);
+    };
+    let in_file = |message: String| WorldError(format!("{}: {message}", path.display()));
+    let base = base
+        .as_str()
+        .ok_or_else(|| in_file("`extends` must be a file name".into()))?;
+    if depth + 1 >= MAX_EXTENDS {
+        return Err(in_file(format!(
+            "more than {MAX_EXTENDS} worlds extend each other (a cycle?)"
+        )));
+    }
+    let base_path = path.parent().unwrap_or(Path::new(".")).join(base);
+    let base_table: toml::Table = read_world_file(&base_path)?
+        .parse()
+        .map_err(|e| WorldError(format!("{}: {}", base_path.display(), toml_error(e).0)))?;
+    let mut merged = merged_world_table(&base_path, base_table, depth + 1)?;
+    overlay(&mut merged, table);
+    Ok(merged)
+}
+
+fn overlay(base: &mut toml::Table, over: toml::Table) {
+    for (key, value) in over {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(inner)), toml::Value::Table(value)) => overlay(inner, value),
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
 /// The walls built from a world: the corridor's two long walls with their recesses, and its
 /// two end walls.
 #[derive(Debug, Clone, PartialEq)]
@@ -411,10 +461,22 @@ pub struct Geometry {
 }
 
 impl World {
+    /// Reads a world file. One that starts with `extends = "OTHER.toml"` (a path relative to
+    /// it) is that world with its own keys in place of the other's: tables are merged key by
+    /// key, anything else (a value, an array, an array of tables such as `[[missions]]`) is
+    /// replaced whole.
     pub fn load(path: &Path) -> Result<World, WorldError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| WorldError(format!("cannot read {}: {e}", path.display())))?;
-        World::from_toml(&text).map_err(|e| WorldError(format!("{}: {}", path.display(), e.0)))
+        let in_file = |e: WorldError| WorldError(format!("{}: {}", path.display(), e.0));
+        let text = read_world_file(path)?;
+        let table: toml::Table = text.parse().map_err(|e| in_file(toml_error(e)))?;
+        if !table.contains_key("extends") {
+            return World::from_toml(&text).map_err(in_file);
+        }
+        let world: World = toml::Value::Table(merged_world_table(path, table, 0)?)
+            .try_into()
+            .map_err(|e| in_file(toml_error(e)))?;
+        world.validate().map_err(in_file)?;
+        Ok(world)
     }
 
     pub fn from_toml(text: &str) -> Result<World, WorldError> {
