@@ -305,8 +305,14 @@ fn world_files_are_checked() {
     );
     assert_eq!(day2.missions.len(), 4);
     assert_ne!(day2.missions, day1.missions);
-    let scenery = World::load(&world_path("corridor_scenery.toml")).unwrap();
+    let mut scenery = World::load(&world_path("corridor_scenery.toml")).unwrap();
     assert!(scenery.camera.scenery.is_some() && day1.camera.scenery.is_none());
+    scenery.camera.scenery.as_mut().unwrap().ceiling_cm = 100.0;
+    let err = scenery.validate().unwrap_err();
+    assert!(
+        err.to_string().contains("camera.scenery.ceiling_cm"),
+        "{err}"
+    );
     let text = std::fs::read_to_string(world_path("corridor.toml")).unwrap();
     let err = World::from_toml(&text.replace("cone_deg", "cone_degrees")).unwrap_err();
     assert!(err.to_string().contains("cone_degrees"), "{err}");
@@ -319,17 +325,6 @@ fn world_files_are_checked() {
     let crossing = text.replace("weave_cm = 50.0", "weave_cm = 50.0\ncross_cm = 1300.0");
     let err = World::from_toml(&crossing).unwrap_err();
     assert!(err.to_string().contains("joystick.cross_cm"), "{err}");
-    let scenery = "auto_white_balance = true\n[camera.scenery]\nceiling_cm = 100.0\n\
-        ceiling_rgb = [0.9, 0.9, 0.9]\ndoor_rgb = [0.4, 0.3, 0.2]\ndoor_height_cm = 210.0\n\
-        cross_wall_shade = 0.8\nlight_rgb = [1.0, 1.0, 1.0]\nlight_size_cm = 60.0\n\
-        light_spacing_cm = 300.0";
-    let low_ceiling = text.replace("auto_white_balance = true", scenery);
-    let err = World::from_toml(&low_ceiling).unwrap_err();
-    assert!(
-        err.to_string().contains("camera.scenery.ceiling_cm"),
-        "{err}"
-    );
-    World::from_toml(&low_ceiling.replace("ceiling_cm = 100.0", "ceiling_cm = 270.0")).unwrap();
     // A world survives its own serialisation (it is stored in every log).
     let w = corridor();
     assert_eq!(World::from_toml(&w.to_toml()).unwrap(), w);

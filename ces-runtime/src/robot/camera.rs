@@ -2,8 +2,8 @@
 //! 10 × 10 RGB. It sees people as flat frontal figures (legs, torso, head, two arms with hands)
 //! in perspective, in front of the corridor when the world describes its scenery (walls with
 //! doors and niches, end walls, floor, a ceiling with lights), else in front of wall above the
-//! horizon and floor below. The carrier raises an arm to gesture;
-//! since he faces the robot, his left hand appears on the image's right. Lighting (brightness,
+//! horizon and floor below. The carrier raises an arm to gesture; since he faces the robot,
+//! his left hand appears on the image's right. Lighting (brightness,
 //! colour cast, a left-right slope, flicker) and pixel noise vary as the world file says.
 
 use super::geom::{Segment, Vec2};
@@ -211,26 +211,39 @@ impl Scenery {
 pub(crate) enum Backdrop<'a> {
     /// `wall_rgb` above the horizon, `floor_rgb` below it.
     Plain,
-    /// The corridor, seen from this pose.
-    Corridor(&'a Scenery, Pose),
+    /// The corridor, seen from `eye` facing `forward` (unit vectors, `left` 90° from it).
+    Corridor {
+        scenery: &'a Scenery,
+        eye: Vec2,
+        forward: Vec2,
+        left: Vec2,
+    },
 }
 
 impl<'a> Backdrop<'a> {
     /// The corridor from `pose` if there is scenery, else the plain backdrop.
     pub fn at(scenery: Option<&'a Scenery>, pose: Pose) -> Backdrop<'a> {
-        scenery.map_or(Backdrop::Plain, |s| Backdrop::Corridor(s, pose))
+        scenery.map_or(Backdrop::Plain, |scenery| Backdrop::Corridor {
+            scenery,
+            eye: Vec2::new(pose.x, pose.y),
+            forward: Vec2::unit(pose.theta),
+            left: Vec2::unit(pose.theta + std::f64::consts::FRAC_PI_2),
+        })
     }
 
     fn colour(&self, spec: &CameraSpec, ray: &Ray) -> Rgb {
         match self {
             Backdrop::Plain if ray.up > 0.0 => spec.wall_rgb,
             Backdrop::Plain => spec.floor_rgb,
-            Backdrop::Corridor(scenery, pose) => {
-                let horizontal = Vec2::unit(pose.theta) * ray.ahead
-                    + Vec2::unit(pose.theta + std::f64::consts::FRAC_PI_2) * ray.left;
+            Backdrop::Corridor {
+                scenery,
+                eye,
+                forward,
+                left,
+            } => {
+                let horizontal = *forward * ray.ahead + *left * ray.left;
                 let run = horizontal.norm().max(1e-9);
-                let eye = Vec2::new(pose.x, pose.y);
-                scenery.colour(eye, spec.height_cm, horizontal * (1.0 / run), ray.up / run)
+                scenery.colour(*eye, spec.height_cm, horizontal * (1.0 / run), ray.up / run)
             }
         }
     }
@@ -385,8 +398,8 @@ pub struct GestureSample {
 
 /// `n` pictures of the carrier showing the four gestures in turn, each with its own clothes,
 /// lighting, position and arm pose drawn from `world`'s distributions, and no one else in view,
-/// the robot standing at home: a gesture data set (a world file with other clothes and lighting gives an independent test
-/// set, as the paper's second day did).
+/// the robot standing at home: a gesture data set (a world file with other clothes and
+/// lighting gives an independent test set, as the paper's second day did).
 pub fn gesture_samples(world: &World, seed: u64, n: usize) -> Vec<GestureSample> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let carrier = &world.carrier;

@@ -399,13 +399,17 @@ impl fmt::Display for WorldError {
 
 impl std::error::Error for WorldError {}
 
-fn read_world_file(path: &Path) -> Result<String, WorldError> {
-    std::fs::read_to_string(path)
-        .map_err(|e| WorldError(format!("cannot read {}: {e}", path.display())))
+/// An error about the world file at `path`.
+fn in_file(path: &Path, e: impl fmt::Display) -> WorldError {
+    WorldError(format!("{}: {e}", path.display()))
 }
 
-fn toml_error(e: toml::de::Error) -> WorldError {
-    WorldError(e.to_string())
+/// A world file's text and its table.
+fn read_world_file(path: &Path) -> Result<(String, toml::Table), WorldError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| WorldError(format!("cannot read {}: {e}", path.display())))?;
+    let table = text.parse().map_err(|e| in_file(path, e))?;
+    Ok((text, table))
 }
 
 /// How many files an `extends` chain may have: more is taken to be a cycle.
@@ -420,19 +424,17 @@ fn merged_world_table(
     let Some(base) = table.remove("extends") else {
         return Ok(table);
     };
-    let in_file = |message: String| WorldError(format!("{}: {message}", path.display()));
     let base = base
         .as_str()
-        .ok_or_else(|| in_file("`extends` must be a file name".into()))?;
+        .ok_or_else(|| in_file(path, "`extends` must be a file name"))?;
     if depth + 1 >= MAX_EXTENDS {
-        return Err(in_file(format!(
-            "more than {MAX_EXTENDS} worlds extend each other (a cycle?)"
-        )));
+        return Err(in_file(
+            path,
+            format!("more than {MAX_EXTENDS} worlds extend each other (a cycle?)"),
+        ));
     }
     let base_path = path.parent().unwrap_or(Path::new(".")).join(base);
-    let base_table: toml::Table = read_world_file(&base_path)?
-        .parse()
-        .map_err(|e| WorldError(format!("{}: {}", base_path.display(), toml_error(e).0)))?;
+    let (_, base_table) = read_world_file(&base_path)?;
     let mut merged = merged_world_table(&base_path, base_table, depth + 1)?;
     overlay(&mut merged, table);
     Ok(merged)
@@ -466,16 +468,15 @@ impl World {
     /// key, anything else (a value, an array, an array of tables such as `[[missions]]`) is
     /// replaced whole.
     pub fn load(path: &Path) -> Result<World, WorldError> {
-        let in_file = |e: WorldError| WorldError(format!("{}: {}", path.display(), e.0));
-        let text = read_world_file(path)?;
-        let table: toml::Table = text.parse().map_err(|e| in_file(toml_error(e)))?;
+        let (text, table) = read_world_file(path)?;
+        // From the text when it can be, so that an error names the line.
         if !table.contains_key("extends") {
-            return World::from_toml(&text).map_err(in_file);
+            return World::from_toml(&text).map_err(|e| in_file(path, e.0));
         }
         let world: World = toml::Value::Table(merged_world_table(path, table, 0)?)
             .try_into()
-            .map_err(|e| in_file(toml_error(e)))?;
-        world.validate().map_err(in_file)?;
+            .map_err(|e| in_file(path, e))?;
+        world.validate().map_err(|e| in_file(path, e.0))?;
         Ok(world)
     }
 
