@@ -307,6 +307,11 @@ fn world_files_are_checked() {
     assert_ne!(day2.missions, day1.missions);
     let mut scenery = World::load(&world_path("corridor_scenery.toml")).unwrap();
     assert!(scenery.camera.scenery.is_some() && day1.camera.scenery.is_none());
+    // corridor_scenery_ends.toml extends corridor_scenery.toml, which extends corridor.toml.
+    let ends = World::load(&world_path("corridor_scenery_ends.toml")).unwrap();
+    assert_eq!(ends.joystick.cross_cm, 1000.0);
+    assert_eq!(ends.camera.scenery, scenery.camera.scenery);
+    assert_eq!(ends.joystick.speed_cm_s, day1.joystick.speed_cm_s);
     scenery.camera.scenery.as_mut().unwrap().ceiling_cm = 100.0;
     let err = scenery.validate().unwrap_err();
     assert!(
